@@ -1,0 +1,13 @@
+# The closures: plain C++17, no OpenFOAM. One copy of every formula, linked
+# by the solver, the CLI and the tests.
+add_library(gc_closures STATIC
+    closures/Parameters.cpp
+    closures/Settling.cpp
+    closures/ResponseTime.cpp
+    closures/SolidStress.cpp)
+target_include_directories(gc_closures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gc_closures PUBLIC fmt::fmt PRIVATE gc_warnings)
+
+if(GC_WITH_OPENFOAM)
+    add_subdirectory(models)
+endif()

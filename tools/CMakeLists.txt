@@ -1,0 +1,22 @@
+# The pipeline library (every stage and command, unit-tested) and the thin
+# `collapse` executable.
+add_library(gc_pipeline STATIC
+    src/cli/Command.cpp
+    src/cli/Commands.cpp
+    src/cli/Options.cpp
+    src/commands/closures/Cr.cpp
+    src/commands/closures/Plot.cpp
+    src/commands/closures/Table.cpp
+    src/commands/closures/Taup.cpp
+    src/core/ClosureSeries.cpp
+    src/core/Gnuplot.cpp
+    src/core/Process.cpp
+    src/core/Suggest.cpp
+    src/core/Table.cpp)
+target_include_directories(gc_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(gc_pipeline
+    PUBLIC gc_closures fmt::fmt Boost::program_options
+    PRIVATE gc_warnings)
+
+add_executable(collapse main.cpp)
+target_link_libraries(collapse PRIVATE gc_pipeline gc_warnings)

@@ -1,0 +1,71 @@
+#include "cli/Command.hpp"
+
+#include "cli/Commands.hpp"
+#include "closures/Parameters.hpp"
+#include "core/Errors.hpp"
+#include "core/Suggest.hpp"
+
+#include <fmt/ostream.h>
+
+#include <ostream>
+
+namespace gc::cli {
+
+namespace {
+
+void printHelp(const std::vector<Command>& table, const std::string& program, std::ostream& os) {
+    fmt::print(os, "usage: {} <command> [options]\n\ncommands:\n", program);
+    for (const auto& c : table) fmt::print(os, "  {:<12} {}\n", c.name, c.summary);
+    fmt::print(os, "\n'{} <command> --help' shows a command's options.\n", program);
+}
+
+std::vector<std::string> namesOf(const std::vector<Command>& table) {
+    std::vector<std::string> names;
+    for (const auto& c : table) names.push_back(c.name);
+    return names;
+}
+
+}  // namespace
+
+int dispatch(const std::vector<Command>& table, const std::string& program, const Args& args,
+             Context& ctx) {
+    if (args.empty()) {
+        printHelp(table, program, ctx.err);
+        throw UsageError(fmt::format("{}: a command is required", program));
+    }
+    const std::string& name = args.front();
+    if (name == "--help" || name == "-h" || name == "help") {
+        printHelp(table, program, ctx.out);
+        return static_cast<int>(ExitCode::Ok);
+    }
+    for (const auto& c : table) {
+        if (c.name == name) return c.handler(Args(args.begin() + 1, args.end()), ctx);
+    }
+    std::string message = fmt::format("{}: unknown command '{}'", program, name);
+    if (auto guess = closestMatch(name, namesOf(table))) {
+        message += fmt::format(" (did you mean '{}'?)", *guess);
+    }
+    throw UsageError(message, fmt::format("'{} --help' lists the commands", program));
+}
+
+int run(const Args& args, Context& ctx) {
+    const auto fail = [&](ExitCode code, const std::string& message) {
+        fmt::print(ctx.err, "collapse: error: {}\n", message);
+        return static_cast<int>(code);
+    };
+    try {
+        return dispatch(topLevelCommands(), "collapse", args, ctx);
+    } catch (const UsageError& e) {
+        const int code = fail(ExitCode::Usage, e.what());
+        if (!e.usage().empty()) fmt::print(ctx.err, "{}\n", e.usage());
+        return code;
+    } catch (const InputError& e) {
+        return fail(ExitCode::InvalidInput, e.what());
+    } catch (const closures::ParameterError& e) {
+        return fail(ExitCode::InvalidInput, e.what());
+    } catch (const std::exception& e) {
+        return fail(ExitCode::Failure, e.what());
+    }
+}
+
+}  // namespace gc::cli

@@ -1,0 +1,27 @@
+#include "cli/Commands.hpp"
+
+#include "commands/closures/ClosuresCommands.hpp"
+
+namespace gc::cli {
+
+const std::vector<Command>& topLevelCommands() {
+    static const std::vector<Command> table = {
+        {"closures", "evaluate, tabulate and plot the paper's closures (tau_p, c_r)",
+         [](const Args& args, Context& ctx) {
+             return dispatch(closuresCommands(), "collapse closures", args, ctx);
+         }},
+    };
+    return table;
+}
+
+const std::vector<Command>& closuresCommands() {
+    static const std::vector<Command> table = {
+        {"taup", "dimensionless particle response time tau_p* of one model", closures::taup},
+        {"cr", "critical concentration c_r of Eq. (28)", closures::cr},
+        {"table", "CSV of tau_p* or c_r over a range of c or Re_p", closures::table},
+        {"plot", "PNG figures of the paper's Fig. 1 and Fig. C.1", closures::plot},
+    };
+    return table;
+}
+
+}  // namespace gc::cli

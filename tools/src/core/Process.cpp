@@ -1,0 +1,78 @@
+#include "core/Process.hpp"
+
+#include "core/Errors.hpp"
+
+#include <fmt/format.h>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <deque>
+#include <fstream>
+#include <sstream>
+
+namespace gc {
+
+namespace {
+
+[[noreturn]] void execInChild(const std::vector<std::string>& argv,
+                              const std::filesystem::path& cwd, const std::filesystem::path& log) {
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (fd < 0 || ::chdir(cwd.c_str()) != 0) _exit(127);
+    ::dup2(fd, STDOUT_FILENO);
+    ::dup2(fd, STDERR_FILENO);
+    ::close(fd);
+    std::vector<char*> cargv;
+    for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
+    cargv.push_back(nullptr);
+    ::execvp(cargv[0], cargv.data());
+    _exit(127);
+}
+
+}  // namespace
+
+ProcessResult runProcess(const std::vector<std::string>& argv, const std::filesystem::path& cwd,
+                         const std::filesystem::path& log) {
+    if (argv.empty()) throw std::logic_error("runProcess: empty argv");
+    if (!programAvailable(argv[0])) {
+        throw Failure(fmt::format("program '{}' not found in PATH", argv[0]));
+    }
+    const pid_t pid = ::fork();
+    if (pid < 0) throw Failure(fmt::format("cannot start {}: {}", argv[0], std::strerror(errno)));
+    if (pid == 0) execInChild(argv, cwd, std::filesystem::absolute(log));
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0) {
+        if (errno != EINTR) throw Failure(fmt::format("waiting for {} failed", argv[0]));
+    }
+    ProcessResult r;
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return r;
+}
+
+bool programAvailable(const std::string& program) {
+    if (program.find('/') != std::string::npos) return ::access(program.c_str(), X_OK) == 0;
+    const char* path = std::getenv("PATH");
+    std::istringstream dirs(path ? path : "");
+    for (std::string dir; std::getline(dirs, dir, ':');) {
+        if (!dir.empty() && ::access((dir + "/" + program).c_str(), X_OK) == 0) return true;
+    }
+    return false;
+}
+
+std::string tailOfFile(const std::filesystem::path& path, int lines) {
+    std::ifstream is(path);
+    std::deque<std::string> tail;
+    for (std::string line; std::getline(is, line);) {
+        tail.push_back(line);
+        if (static_cast<int>(tail.size()) > lines) tail.pop_front();
+    }
+    std::string out;
+    for (const auto& l : tail) out += l + "\n";
+    return out;
+}
+
+}  // namespace gc

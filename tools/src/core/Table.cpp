@@ -1,0 +1,50 @@
+#include "core/Table.hpp"
+
+#include "core/Errors.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace gc {
+
+void writeCsv(const Table& table, std::ostream& os) {
+    for (std::size_t i = 0; i < table.columns.size(); ++i) {
+        fmt::print(os, "{}{}", i ? "," : "", table.columns[i]);
+    }
+    fmt::print(os, "\n");
+    for (const auto& row : table.rows) {
+        for (std::size_t i = 0; i < row.size(); ++i) {
+            if (std::isnan(row[i])) {
+                fmt::print(os, "{}NaN", i ? "," : "");
+            } else {
+                fmt::print(os, "{}{:.10g}", i ? "," : "", row[i]);
+            }
+        }
+        fmt::print(os, "\n");
+    }
+}
+
+void writeCsvFile(const Table& table, const std::filesystem::path& path) {
+    std::ostringstream text;
+    writeCsv(table, text);
+    writeFileAtomically(path, text.str());
+}
+
+void writeFileAtomically(const std::filesystem::path& path, const std::string& text) {
+    const std::filesystem::path tmp = path.string() + ".tmp";
+    {
+        std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
+        os << text;
+        os.flush();
+        if (!os) throw Failure(fmt::format("cannot write {}", tmp.string()));
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) throw Failure(fmt::format("cannot rename {} to {}: {}", tmp.string(), path.string(), ec.message()));
+}
+
+}  // namespace gc

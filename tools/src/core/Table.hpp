@@ -1,0 +1,25 @@
+// A numeric table with named columns, written as CSV (NaN marks a value
+// that does not exist, which gnuplot skips).
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace gc {
+
+struct Table {
+    std::vector<std::string> columns;
+    std::vector<std::vector<double>> rows;
+};
+
+void writeCsv(const Table& table, std::ostream& os);
+
+// Writes through a temporary file and a rename, so a reader never sees half a file.
+void writeCsvFile(const Table& table, const std::filesystem::path& path);
+
+// Writes `text` to `path` atomically (temporary file in the same folder, then rename).
+void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace gc
