@@ -66,7 +66,8 @@ Table criticalConcentrationOverReynolds(const std::vector<double>& Re,
         const auto roots = cl::criticalConcentrations(r, p);
         const double nan = std::numeric_limits<double>::quiet_NaN();
         const double upper = roots.empty() ? nan : roots.back();
-        const double lower = roots.size() > 1 ? roots.front() : nan;
+        // The root next below c_r continues the lower branch of Fig. C.1.
+        const double lower = roots.size() > 1 ? roots[roots.size() - 2] : nan;
         t.rows.push_back({r, lower, upper});
     }
     return t;

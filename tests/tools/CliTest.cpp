@@ -1,0 +1,142 @@
+// The CLI's closures commands: values, output formats, and every kind of
+// bad argument with its message and exit status.
+#include "cli/Command.hpp"
+#include "core/Errors.hpp"
+#include "core/Process.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+struct Result {
+    int code;
+    std::string out;
+    std::string err;
+};
+
+Result collapse(std::vector<std::string> args) {
+    std::ostringstream out, err;
+    gc::cli::Context ctx{out, err};
+    const int code = gc::cli::run(args, ctx);
+    return {code, out.str(), err.str()};
+}
+
+constexpr int kUsage = static_cast<int>(gc::ExitCode::Usage);
+constexpr int kInvalid = static_cast<int>(gc::ExitCode::InvalidInput);
+
+}  // namespace
+
+TEST(Cli, TaupPrintsTheEquationValue) {
+    const auto r = collapse({"closures", "taup", "--model", "rz", "--c", "0.01", "--rep", "0.1"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("tau_p* = 0.0530004"), std::string::npos) << r.out;
+}
+
+TEST(Cli, TaupJson) {
+    const auto r = collapse(
+        {"closures", "taup", "--model", "engelund", "--c", "0.01", "--rep", "0.1", "--json"});
+    EXPECT_EQ(r.code, 0);
+    EXPECT_EQ(r.out, "{\"model\": \"engelund\", \"c\": 0.01, \"Re_p\": 0.1, \"n\": 4.65, "
+                     "\"tau_p_star\": 1.162790698}\n");
+}
+
+TEST(Cli, CriticalConcentrationJsonListsBothRoots) {
+    const auto r = collapse({"closures", "cr", "--rep", "0.1", "--json"});
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.out.find("\"c_r\": 0.548"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"roots\": [0.0658"), std::string::npos) << r.out;
+}
+
+TEST(Cli, TableWritesCsvOverConcentration) {
+    const auto r = collapse({"closures", "table", "--from", "0", "--to", "0.5", "--points", "3"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    std::istringstream lines(r.out);
+    std::string header, first;
+    std::getline(lines, header);
+    std::getline(lines, first);
+    EXPECT_EQ(header, "c,Re_p,tau_p_star_rz,tau_p_star_engelund,tau_p_star_new,tau_p_star_c1");
+    EXPECT_EQ(first.rfind("0,0.1,", 0), 0u) << first;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 4);
+}
+
+TEST(Cli, TableOfCriticalConcentrationMarksMissingLowerRoot) {
+    const auto r = collapse({"closures", "table", "--quantity", "cr", "--vary", "rep", "--from",
+                             "9", "--to", "10", "--points", "2"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("9,NaN,0.545"), std::string::npos) << r.out;
+}
+
+TEST(Cli, UnknownCommandSuggestsTheNearestOne) {
+    const auto r = collapse({"closures", "tuap"});
+    EXPECT_EQ(r.code, kUsage);
+    EXPECT_NE(r.err.find("unknown command 'tuap' (did you mean 'taup'?)"), std::string::npos)
+        << r.err;
+}
+
+TEST(Cli, NoCommandIsAUsageError) {
+    EXPECT_EQ(collapse({}).code, kUsage);
+    EXPECT_EQ(collapse({"closures"}).code, kUsage);
+}
+
+TEST(Cli, MissingAndUnknownOptionsAreUsageErrors) {
+    auto r = collapse({"closures", "taup", "--model", "rz", "--c", "0.5"});
+    EXPECT_EQ(r.code, kUsage);
+    EXPECT_NE(r.err.find("'--rep' is required"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("usage: collapse closures taup"), std::string::npos) << r.err;
+    r = collapse({"closures", "cr", "--rep", "1", "--bogus"});
+    EXPECT_EQ(r.code, kUsage);
+    r = collapse({"closures", "cr", "--rep", "abc"});
+    EXPECT_EQ(r.code, kUsage);
+    EXPECT_NE(r.err.find("invalid"), std::string::npos) << r.err;
+}
+
+TEST(Cli, ValuesOutOfRangeAreInvalidInput) {
+    auto r = collapse({"closures", "taup", "--model", "rz", "--c", "1.2", "--rep", "0.1"});
+    EXPECT_EQ(r.code, kInvalid);
+    EXPECT_EQ(r.err, "collapse: error: --c = 1.2 is out of range: allowed 0 <= c < 1\n");
+    r = collapse({"closures", "taup", "--model", "stokes", "--c", "0.2", "--rep", "0.1"});
+    EXPECT_EQ(r.code, kInvalid);
+    EXPECT_NE(r.err.find("valid models are rz, engelund, new, c1"), std::string::npos);
+    r = collapse({"closures", "cr", "--rep", "-1"});
+    EXPECT_EQ(r.code, kInvalid);
+    r = collapse({"closures", "table", "--quantity", "cr"});
+    EXPECT_EQ(r.code, kInvalid);
+    EXPECT_NE(r.err.find("use --vary rep"), std::string::npos);
+}
+
+TEST(Cli, HelpListsCommandsAndOptions) {
+    auto r = collapse({"--help"});
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.out.find("closures"), std::string::npos);
+    r = collapse({"closures", "taup", "--help"});
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.out.find("--model"), std::string::npos);
+}
+
+TEST(Cli, PlotWritesThePaperFigures) {
+    if (!gc::programAvailable("gnuplot")) GTEST_SKIP() << "gnuplot not installed";
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "gc-closure-figures";
+    std::filesystem::remove_all(dir);
+    const auto r = collapse({"closures", "plot", "--out-dir", dir.string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    for (const char* name : {"fig1a_taup_vs_c", "fig1b_taup_vs_rep", "figC1_cr_vs_rep"}) {
+        std::ifstream png(dir / (std::string(name) + ".png"), std::ios::binary);
+        char magic[4] = {};
+        png.read(magic, 4);
+        EXPECT_EQ(std::string(magic + 1, 3), "PNG") << name;
+        EXPECT_TRUE(std::filesystem::exists(dir / (std::string(name) + ".gp")));
+        EXPECT_TRUE(std::filesystem::exists(dir / (std::string(name) + ".csv")));
+    }
+}
+
+TEST(Cli, PlotWithoutGnuplotFailsClearly) {
+    ::setenv("GC_GNUPLOT", "/nonexistent/gnuplot", 1);
+    const auto r = collapse({"closures", "plot", "--out-dir", ::testing::TempDir() + "/gc-nogp"});
+    ::unsetenv("GC_GNUPLOT");
+    EXPECT_EQ(r.code, static_cast<int>(gc::ExitCode::Failure));
+    EXPECT_NE(r.err.find("gnuplot-nox"), std::string::npos) << r.err;
+}
