@@ -56,10 +56,14 @@ void validate(const ModelParameters& p) {
     requirePositive("chi", p.chi);
     requireNonNegative("C_e3", p.Ce3);
     requirePositive("sigma_c", p.sigmaC);
-    requirePositive("n", p.tauP.n);
-    requirePositive("a_E", p.tauP.aE);
-    requireNonNegative("b_E", p.tauP.bE);
-    requireBetween("c_m", p.tauP.cm, 0.0, "0", 1.0, "1");
+    validate(p.tauP);
+}
+
+void validate(const ResponseTimeParameters& p) {
+    requirePositive("n", p.n);
+    requirePositive("a_E", p.aE);
+    requireNonNegative("b_E", p.bE);
+    requireBetween("c_m", p.cm, 0.0, "0", 1.0, "1");
 }
 
 }  // namespace gc::closures

@@ -60,6 +60,7 @@ struct ModelParameters {
 
 // Throw ParameterError for the first value out of range or inconsistent.
 void validate(const Material& m);
+void validate(const ResponseTimeParameters& p);
 void validate(const ModelParameters& p);
 
 }  // namespace gc::closures
