@@ -19,3 +19,6 @@ gc_openfoam_src() {
 
 # OpenFOAM programs need this one variable on Debian (see docs/openfoam-on-debian.md).
 export WM_PROJECT_DIR="${WM_PROJECT_DIR:-/usr/share/openfoam}"
+
+# Build folder: $GC_BUILD_DIR, or build/ in the checkout given as $1.
+gc_build_dir() { echo "${GC_BUILD_DIR:-$1/build}"; }
