@@ -3,7 +3,7 @@
 gc_log() { printf '[granular-collapse] %s\n' "$*" >&2; }
 gc_die() { printf '[granular-collapse] error: %s\n' "$*" >&2; exit 1; }
 
-gc_cache_dir() { echo "${GC_CACHE_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/granular-collapse}"; }
+gc_cache_dir() { echo "${GC_CACHE_DIR:-${XDG_CACHE_HOME:-${HOME:-/root}/.cache}/granular-collapse}"; }
 
 # Root of the extracted OpenFOAM tree (holds src/ and wmake/).
 gc_openfoam_tree() { echo "$(gc_cache_dir)/openfoam-v1912"; }
