@@ -9,13 +9,16 @@ add_library(gc_pipeline STATIC
     src/commands/closures/Table.cpp
     src/commands/closures/Taup.cpp
     src/core/ClosureSeries.cpp
+    src/core/Comparison.cpp
     src/core/Gnuplot.cpp
+    src/core/IniFile.cpp
     src/core/Process.cpp
+    src/core/ReferenceData.cpp
     src/core/Suggest.cpp
     src/core/Table.cpp)
 target_include_directories(gc_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gc_pipeline
-    PUBLIC gc_closures fmt::fmt Boost::program_options
+    PUBLIC gc_closures gc_diagnostics fmt::fmt Boost::program_options
     PRIVATE gc_warnings)
 
 add_executable(collapse main.cpp)

@@ -1,0 +1,55 @@
+#include "core/IniFile.hpp"
+
+#include "core/Errors.hpp"
+
+#include <boost/program_options.hpp>
+#include <fmt/format.h>
+
+#include <fstream>
+
+namespace gc {
+
+namespace po = boost::program_options;
+
+IniFile IniFile::read(const std::filesystem::path& path) {
+    std::ifstream is(path);
+    if (!is) throw InputError(fmt::format("cannot read {}", path.string()));
+    po::parsed_options parsed(nullptr);
+    try {
+        parsed = po::parse_config_file(is, po::options_description(), true);
+    } catch (const po::error& e) {
+        throw InputError(fmt::format("{}: {}", path.string(), e.what()));
+    }
+    IniFile file;
+    file.path_ = path;
+    for (const auto& option : parsed.options) {
+        const auto dot = option.string_key.rfind('.');
+        if (dot == std::string::npos) {
+            throw InputError(fmt::format("{}: '{}' is outside any [section]", path.string(),
+                                         option.string_key));
+        }
+        const std::string section = option.string_key.substr(0, dot);
+        if (file.sections_.empty() || file.sections_.back().name != section) {
+            file.sections_.push_back({section, {}});
+        }
+        file.sections_.back().values[option.string_key.substr(dot + 1)] =
+            option.value.empty() ? std::string() : option.value.front();
+    }
+    return file;
+}
+
+const std::string& IniFile::require(const IniFile& file, const Section& s, const std::string& key) {
+    const auto it = s.values.find(key);
+    if (it == s.values.end()) {
+        throw InputError(fmt::format("{}: [{}] needs '{}'", file.path().string(), s.name, key));
+    }
+    return it->second;
+}
+
+std::optional<std::string> IniFile::find(const Section& s, const std::string& key) {
+    const auto it = s.values.find(key);
+    if (it == s.values.end()) return std::nullopt;
+    return it->second;
+}
+
+}  // namespace gc
