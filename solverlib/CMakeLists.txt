@@ -16,4 +16,5 @@ target_link_libraries(gc_diagnostics PRIVATE gc_warnings)
 
 if(GC_WITH_OPENFOAM)
     add_subdirectory(models)
+    add_subdirectory(functionObjects)
 endif()

@@ -1,0 +1,208 @@
+#include "collapseDiagnostics.H"
+#include "addToRunTimeSelectionTable.H"
+#include "diagnostics/ContourMetrics.hpp"
+#include "uniformDimensionedFields.H"
+#include "volFields.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(collapseDiagnostics, 0);
+    addToRunTimeSelectionTable(functionObject, collapseDiagnostics, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::functionObjects::collapseDiagnostics::findProbeCells
+(
+    const dictionary& dict
+)
+{
+    const scalar yBed = mesh_.bounds().min().y();
+    const scalar zMid = 0.5*(mesh_.bounds().min().z() + mesh_.bounds().max().z());
+    const scalar dy = 1e-6*mesh_.bounds().span().y();
+
+    probeCells_.setSize(bedProbes_.size());
+    forAll(bedProbes_, i)
+    {
+        probeCells_[i] = mesh_.findCell(point(bedProbes_[i], yBed + dy, zMid));
+        if (!returnReduce(probeCells_[i] >= 0, orOp<bool>()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "bedProbes: x = " << bedProbes_[i] << " is outside the mesh "
+                << mesh_.bounds() << exit(FatalIOError);
+        }
+    }
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::functionObjects::collapseDiagnostics::dynamicPressure() const
+{
+    const uniformDimensionedVectorField g
+    (
+        IOobject("g", time_.constant(), mesh_, IOobject::MUST_READ, IOobject::NO_WRITE, false)
+    );
+    const volScalarField& p = lookupObject<volScalarField>(pName_);
+    return p - dimensionedScalar("rhoF", dimDensity, rhoF_)*(g & mesh_.C());
+}
+
+
+Foam::List<Foam::Pair<Foam::scalar>>
+Foam::functionObjects::collapseDiagnostics::contours
+(
+    const volScalarField& c
+) const
+{
+    List<List<vector>> samples(Pstream::nProcs());
+    List<vector>& mine = samples[Pstream::myProcNo()];
+    mine.setSize(c.size());
+    forAll(c, celli)
+    {
+        mine[celli] = vector(mesh_.C()[celli].x(), mesh_.C()[celli].y(), c[celli]);
+    }
+    Pstream::gatherList(samples);
+
+    List<Pair<scalar>> result(levels_.size(), Pair<scalar>(0, 0));
+    if (!Pstream::master())
+    {
+        return result;
+    }
+    std::vector<gc::diagnostics::CellSample> cells;
+    for (const List<vector>& proc : samples)
+    {
+        for (const vector& s : proc)
+        {
+            cells.push_back({s.x(), s.y(), s.z()});
+        }
+    }
+    const scalar yTop = mesh_.bounds().max().y();
+    forAll(levels_, i)
+    {
+        const auto m = gc::diagnostics::contourMetrics(cells, levels_[i], yTop);
+        result[i] = Pair<scalar>(m.height, m.runout);
+    }
+    return result;
+}
+
+
+Foam::scalarList Foam::functionObjects::collapseDiagnostics::probeValues
+(
+    const volScalarField& pd
+) const
+{
+    scalarList values(probeCells_.size(), -GREAT);
+    forAll(probeCells_, i)
+    {
+        if (probeCells_[i] >= 0)
+        {
+            values[i] = pd[probeCells_[i]];
+        }
+    }
+    Pstream::listCombineGather(values, maxEqOp<scalar>());
+    return values;
+}
+
+
+void Foam::functionObjects::collapseDiagnostics::writeFileHeader(Ostream& os)
+{
+    writeHeader(os, "Granular collapse diagnostics (SI units)");
+    writeCommented(os, "Time");
+    for (const scalar level : levels_)
+    {
+        writeTabbed(os, "H(c=" + Foam::name(level) + ")");
+        writeTabbed(os, "L(c=" + Foam::name(level) + ")");
+    }
+    writeTabbed(os, "c_max");
+    writeTabbed(os, "pd_max");
+    writeTabbed(os, "pd_min");
+    for (const scalar x : bedProbes_)
+    {
+        writeTabbed(os, "pd_bed(x=" + Foam::name(x) + ")");
+    }
+    writeTabbed(os, "solid_mass");
+    os  << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::collapseDiagnostics::collapseDiagnostics
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    writeFile(mesh_, name, typeName, dict)
+{
+    read(dict);
+    if (Pstream::master())
+    {
+        writeFileHeader(file());
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::collapseDiagnostics::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    writeFile::read(dict);
+
+    cName_ = dict.lookupOrDefault<word>("c", "c");
+    pName_ = dict.lookupOrDefault<word>("p", "p");
+    rhoF_ = dict.get<scalar>("rhoF");
+    rhoS_ = dict.get<scalar>("rhoS");
+    levels_ = dict.lookupOrDefault<scalarList>("levels", scalarList({0.5, 0.1}));
+    bedProbes_ = dict.lookupOrDefault<scalarList>("bedProbes", scalarList());
+    findProbeCells(dict);
+    return true;
+}
+
+
+bool Foam::functionObjects::collapseDiagnostics::execute()
+{
+    return true;
+}
+
+
+bool Foam::functionObjects::collapseDiagnostics::write()
+{
+    const volScalarField& c = lookupObject<volScalarField>(cName_);
+    const tmp<volScalarField> tpd = dynamicPressure();
+
+    const List<Pair<scalar>> hl = contours(c);
+    const scalar cMax = gMax(c.primitiveField());
+    const scalar pdMax = gMax(tpd().primitiveField());
+    const scalar pdMin = gMin(tpd().primitiveField());
+    const scalarList probes = probeValues(tpd());
+    const scalar mass = rhoS_*gSum(c.primitiveField()*mesh_.V());
+
+    if (Pstream::master())
+    {
+        OFstream& os = file();
+        writeCurrentTime(os);
+        for (const Pair<scalar>& p : hl)
+        {
+            os  << tab << p.first() << tab << p.second();
+        }
+        os  << tab << cMax << tab << pdMax << tab << pdMin;
+        for (const scalar v : probes)
+        {
+            os  << tab << v;
+        }
+        os  << tab << mass << endl;
+    }
+    return true;
+}
+
+
+// ************************************************************************* //

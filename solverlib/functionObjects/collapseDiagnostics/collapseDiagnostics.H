@@ -1,0 +1,140 @@
+/*---------------------------------------------------------------------------*\
+  granular-collapse: two-phase granular flow for OpenFOAM v1912
+-------------------------------------------------------------------------------
+Class
+    Foam::functionObjects::collapseDiagnostics
+
+Description
+    Diagnostics of a granular column collapse, written as one table row per
+    write: height H and runout L of concentration contours (c = 0.5 is the
+    definition of Tables 3 and 4 of Lee & Huang, c = 0.1 the visible front),
+    the maximum concentration c_max (contractancy and dilatancy, Fig. 8),
+    the extremes of the dynamic pore pressure p_d = p - rho_f g.x (Figs. 4,
+    12), p_d at bed probes, and the solid mass rho_s sum(c V). Parallel-safe:
+    cells are gathered to the master for the contours, the rest is reduced.
+
+    The contour algorithm is gc::diagnostics::contourMetrics (plain C++,
+    shared with offline extraction): it needs a mesh of vertical cell
+    columns, as blockMesh makes.
+
+Usage
+    In system/controlDict:
+    \verbatim
+    functions
+    {
+        collapse
+        {
+            type            collapseDiagnostics;
+            libs            ("/path/to/libgranularCollapseFunctionObjects.so");
+            writeControl    adjustableRunTime;
+            writeInterval   0.01;
+
+            c               c;          // concentration field
+            p               p;          // pore pressure field (total) [Pa]
+            rhoF            1010;       // fluid density [kg/m3]
+            rhoS            2500;       // grain density [kg/m3]
+            levels          (0.5 0.1);  // contours for H and L
+            bedProbes       (0.02 0.05 0.1);  // x [m] of pressure probes on the bed
+        }
+    }
+    \endverbatim
+    Output: postProcessing/<name>/<startTime>/collapseDiagnostics.dat;
+    g comes from constant/g.
+
+SourceFiles
+    collapseDiagnostics.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_collapseDiagnostics_H
+#define functionObjects_collapseDiagnostics_H
+
+#include "fvMeshFunctionObject.H"
+#include "writeFile.H"
+#include "volFieldsFwd.H"
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class collapseDiagnostics Declaration
+\*---------------------------------------------------------------------------*/
+
+class collapseDiagnostics
+:
+    public fvMeshFunctionObject,
+    public writeFile
+{
+    // Private data
+
+        word cName_;
+        word pName_;
+        scalar rhoF_;
+        scalar rhoS_;
+        scalarList levels_;
+        scalarList bedProbes_;
+
+        //- Cell of each bed probe on this processor (-1 elsewhere)
+        labelList probeCells_;
+
+
+    // Private Member Functions
+
+        //- Cells of the bed probes; FatalIOError for a probe outside the mesh
+        void findProbeCells(const dictionary& dict);
+
+        //- Dynamic pore pressure p - rho_f g.x
+        tmp<volScalarField> dynamicPressure() const;
+
+        //- H and L of every level (master only; others get zeros)
+        List<Pair<scalar>> contours(const volScalarField& c) const;
+
+        //- p_d at the probes, from whichever processor holds each one
+        scalarList probeValues(const volScalarField& pd) const;
+
+        void writeFileHeader(Ostream& os);
+
+        collapseDiagnostics(const collapseDiagnostics&) = delete;
+        void operator=(const collapseDiagnostics&) = delete;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("collapseDiagnostics");
+
+
+    // Constructors
+
+        collapseDiagnostics
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    //- Destructor
+    virtual ~collapseDiagnostics() = default;
+
+
+    // Member Functions
+
+        virtual bool read(const dictionary& dict);
+
+        //- Nothing to do between writes
+        virtual bool execute();
+
+        //- Computes and writes one row
+        virtual bool write();
+};
+
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
