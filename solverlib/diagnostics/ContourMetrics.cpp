@@ -1,5 +1,7 @@
 #include "ContourMetrics.hpp"
 
+#include "Interpolation.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -75,11 +77,7 @@ ContourMetrics contourMetrics(std::vector<CellSample> cells, double level, doubl
 
 double profileHeightAt(const std::vector<ProfilePoint>& profile, double x) {
     if (profile.empty() || x < profile.front().x || x > profile.back().x) return 0.0;
-    const auto hi = std::lower_bound(profile.begin(), profile.end(), x,
-                                     [](const ProfilePoint& p, double v) { return p.x < v; });
-    if (hi == profile.begin()) return hi->h;
-    const auto lo = hi - 1;
-    return lo->h + (hi->h - lo->h) * (x - lo->x) / (hi->x - lo->x);
+    return interpolateSorted(profile, x, [](const ProfilePoint& p) { return p.h; });
 }
 
 }  // namespace gc::diagnostics

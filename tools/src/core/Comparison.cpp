@@ -1,5 +1,7 @@
 #include "core/Comparison.hpp"
 
+#include "diagnostics/Interpolation.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -32,11 +34,7 @@ double interpolate(const std::vector<Point>& series, double x) {
     if (series.empty() || x < series.front().x || x > series.back().x) {
         throw std::out_of_range("interpolate: x outside the series");
     }
-    const auto hi = std::lower_bound(series.begin(), series.end(), x,
-                                     [](const Point& p, double v) { return p.x < v; });
-    if (hi == series.begin()) return hi->y;
-    const auto lo = hi - 1;
-    return lo->y + (hi->y - lo->y) * (x - lo->x) / (hi->x - lo->x);
+    return diagnostics::interpolateSorted(series, x, [](const Point& p) { return p.y; });
 }
 
 ErrorNorms compareProfile(const std::vector<Point>& measured,
