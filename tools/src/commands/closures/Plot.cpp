@@ -21,7 +21,7 @@ std::string responseTimeCurves(const std::string& csv, int x) {
         "plot '{0}' every ::1 using {1}:3 with lines lw 2 dt 1 title 'RZ, Eq. (23)', \\\n"
         "     '{0}' every ::1 using {1}:4 with lines lw 2 dt 2 title 'Engelund, Eq. (24)', \\\n"
         "     '{0}' every ::1 using {1}:5 with lines lw 3 dt 1 title 'new, Eq. (27)', \\\n"
-        "     '{0}' every ::1 using {1}:6 with points pt 6 ps 0.6 title 'new as Eq. (C.1)'\n",
+        "     '{0}' every 12::1 using {1}:6 with points pt 6 ps 0.8 title 'new as Eq. (C.1)'\n",
         csv, x);
 }
 
