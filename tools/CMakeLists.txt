@@ -6,6 +6,7 @@ add_library(gc_pipeline STATIC
     src/cli/Options.cpp
     src/commands/closures/Cr.cpp
     src/commands/closures/Plot.cpp
+    src/commands/closures/ResponseTimeOptions.cpp
     src/commands/closures/Table.cpp
     src/commands/closures/Taup.cpp
     src/core/ClosureSeries.cpp

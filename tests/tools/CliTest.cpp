@@ -103,6 +103,18 @@ TEST(Cli, ValuesOutOfRangeAreInvalidInput) {
     EXPECT_NE(r.err.find("valid models are rz, engelund, new, c1"), std::string::npos);
     r = collapse({"closures", "cr", "--rep", "-1"});
     EXPECT_EQ(r.code, kInvalid);
+    const std::vector<std::vector<std::string>> badExponent = {
+        {"closures", "taup", "--model", "rz", "--c", "0.1", "--rep", "0.1", "--n", "0"},
+        {"closures", "cr", "--rep", "0.1", "--n", "0"},
+        {"closures", "table", "--n", "0"},
+        {"closures", "plot", "--out-dir", ::testing::TempDir() + "/gc-bad-n", "--n", "0"},
+    };
+    for (const auto& args : badExponent) {
+        r = collapse(args);
+        EXPECT_EQ(r.code, kInvalid) << args[1] << ": " << r.err;
+        EXPECT_NE(r.err.find("parameter 'n' = 0 is out of range: allowed > 0"), std::string::npos)
+            << args[1] << ": " << r.err;
+    }
     r = collapse({"closures", "table", "--quantity", "cr"});
     EXPECT_EQ(r.code, kInvalid);
     EXPECT_NE(r.err.find("use --vary rep"), std::string::npos);

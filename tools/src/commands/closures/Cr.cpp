@@ -16,12 +16,12 @@ int cr(const Args& args, Context& ctx) {
     po::options_description desc("options");
     desc.add_options()
         ("rep", po::value(&Re)->required(), "particle Reynolds number Re_p >= 0")
-        ("n", po::value(&p.n)->default_value(p.n), "Richardson-Zaki exponent (Eq. 20)")
         ("json", "print JSON");
+    addResponseTimeOptions(desc, p);
     const auto vm = parseOptions(desc, args, usage, ctx);
     if (!vm) return 0;
+    gc::closures::validate(p);
     requireInRange(Re >= 0.0, "--rep", Re, "Re_p >= 0");
-    requireInRange(p.n > 0.0, "--n", p.n, "n > 0");
 
     const double value = cl::criticalConcentration(Re, p);
     const auto roots = cl::criticalConcentrations(Re, p);

@@ -70,11 +70,11 @@ int plot(const Args& args, Context& ctx) {
     gc::closures::ResponseTimeParameters p;
     po::options_description desc("options");
     desc.add_options()
-        ("out-dir", po::value(&outDir)->default_value(outDir), "folder for the PNG figures, their CSV data and gnuplot scripts")
-        ("n", po::value(&p.n)->default_value(p.n), "Richardson-Zaki exponent (Eq. 20)");
+        ("out-dir", po::value(&outDir)->default_value(outDir), "folder for the PNG figures, their CSV data and gnuplot scripts");
+    addResponseTimeOptions(desc, p);
     const auto vm = parseOptions(desc, args, usage, ctx);
     if (!vm) return 0;
-    requireInRange(p.n > 0.0, "--n", p.n, "n > 0");
+    gc::closures::validate(p);
 
     const fs::path dir(outDir);
     std::error_code ec;

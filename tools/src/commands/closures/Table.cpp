@@ -67,10 +67,11 @@ int table(const Args& args, Context& ctx) {
         ("log", "space the values logarithmically")
         ("c", po::value(&o.c)->default_value(o.c), "fixed c when --vary rep")
         ("rep", po::value(&o.Re)->default_value(o.Re), "fixed Re_p when --vary c")
-        ("n", po::value(&p.n)->default_value(p.n), "Richardson-Zaki exponent (Eq. 20)")
         ("out", po::value(&out), "CSV file to write (default: standard output)");
+    addResponseTimeOptions(desc, p);
     const auto vm = parseOptions(desc, args, usage, ctx);
     if (!vm) return 0;
+    gc::closures::validate(p);
     o.log = vm->count("log") > 0;
     checkRange(o);
 

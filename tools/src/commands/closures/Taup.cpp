@@ -21,10 +21,11 @@ int taup(const Args& args, Context& ctx) {
         ("model", po::value(&modelName)->required(), "tau_p model: rz (Eq. 23), engelund (Eq. 24), new (Eq. 27), c1 (Eq. C.1)")
         ("c", po::value(&c)->required(), "solid volume fraction, 0 <= c < 1")
         ("rep", po::value(&Re)->required(), "particle Reynolds number Re_p >= 0")
-        ("n", po::value(&p.n)->default_value(p.n), "Richardson-Zaki exponent (Eq. 20)")
         ("json", "print JSON");
+    addResponseTimeOptions(desc, p);
     const auto vm = parseOptions(desc, args, usage, ctx);
     if (!vm) return 0;
+    gc::closures::validate(p);
 
     cl::ResponseTimeModel model;
     try {
@@ -34,7 +35,6 @@ int taup(const Args& args, Context& ctx) {
     }
     requireInRange(c >= 0.0 && c < 1.0, "--c", c, "0 <= c < 1");
     requireInRange(Re >= 0.0, "--rep", Re, "Re_p >= 0");
-    requireInRange(p.n > 0.0, "--n", p.n, "n > 0");
 
     const double value = cl::tauPStar(model, c, Re, p);
     if (vm->count("json")) {
