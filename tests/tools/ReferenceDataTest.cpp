@@ -118,4 +118,13 @@ TEST(ReferenceData, ManifestErrorsNameSectionAndKey) {
     } catch (const gc::InputError& e) {
         EXPECT_NE(std::string(e.what()).find("[b] needs 'file'"), std::string::npos) << e.what();
     }
+    writeText(dir / "m.ini",
+              "[c]\nfile = data\nkind = profile\npacking = loose\nlength_unit = m\ntime = 2s\n");
+    try {
+        gc::loadExperiments(dir, dir / "m.ini");
+        FAIL();
+    } catch (const gc::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("[c] time = '2s' is not a number"), std::string::npos)
+            << e.what();
+    }
 }

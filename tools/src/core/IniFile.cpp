@@ -38,12 +38,24 @@ IniFile IniFile::read(const std::filesystem::path& path) {
     return file;
 }
 
-const std::string& IniFile::require(const IniFile& file, const Section& s, const std::string& key) {
+const std::string& IniFile::require(const Section& s, const std::string& key) const {
     const auto it = s.values.find(key);
     if (it == s.values.end()) {
-        throw InputError(fmt::format("{}: [{}] needs '{}'", file.path().string(), s.name, key));
+        throw InputError(fmt::format("{}: [{}] needs '{}'", path_.string(), s.name, key));
     }
     return it->second;
+}
+
+double IniFile::requireNumber(const Section& s, const std::string& key) const {
+    const std::string& text = require(s, key);
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used == text.size()) return v;
+    } catch (const std::exception&) {
+    }
+    throw InputError(fmt::format("{}: [{}] {} = '{}' is not a number", path_.string(), s.name,
+                                 key, text));
 }
 
 std::optional<std::string> IniFile::find(const Section& s, const std::string& key) {

@@ -25,7 +25,9 @@ public:
     const std::vector<Section>& sections() const { return sections_; }
 
     // Throws InputError "<file>: [<section>] needs '<key>'" when absent.
-    static const std::string& require(const IniFile& file, const Section& s, const std::string& key);
+    const std::string& require(const Section& s, const std::string& key) const;
+    // As require(), and the value must be a number (InputError otherwise).
+    double requireNumber(const Section& s, const std::string& key) const;
     static std::optional<std::string> find(const Section& s, const std::string& key);
 
 private:

@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 namespace {
 
 double lengthScale(const IniFile& ini, const IniFile::Section& s) {
-    const std::string& unit = IniFile::require(ini, s, "length_unit");
+    const std::string& unit = ini.require(s, "length_unit");
     if (unit == "m") return 1.0;
     if (unit == "cm") return 0.01;
     if (unit == "mm") return 0.001;
@@ -23,33 +23,21 @@ double lengthScale(const IniFile& ini, const IniFile::Section& s) {
                                  ini.path().string(), s.name, unit));
 }
 
-double parseNumber(const IniFile& ini, const IniFile::Section& s, const std::string& key) {
-    const std::string& text = IniFile::require(ini, s, key);
-    try {
-        std::size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used == text.size()) return v;
-    } catch (const std::exception&) {
-    }
-    throw InputError(fmt::format("{}: [{}] {} = '{}' is not a number", ini.path().string(), s.name,
-                                 key, text));
-}
-
 MeasuredSeries readSeries(const fs::path& dataDir, const IniFile& ini, const IniFile::Section& s) {
     MeasuredSeries m;
     m.name = s.name;
-    m.packing = IniFile::require(ini, s, "packing");
+    m.packing = ini.require(s, "packing");
     m.note = IniFile::find(s, "note").value_or("");
     m.suspect = IniFile::find(s, "suspect").value_or("no") == "yes";
-    const std::string& kind = IniFile::require(ini, s, "kind");
+    const std::string& kind = ini.require(s, "kind");
     const double length = lengthScale(ini, s);
-    m.points = readTwoColumnFile(dataDir / IniFile::require(ini, s, "file"));
+    m.points = readTwoColumnFile(dataDir / ini.require(s, "file"));
     if (kind == "front") {
         m.kind = MeasuredSeries::Kind::Front;
         for (auto& p : m.points) p.y *= length;  // time stays in seconds
     } else if (kind == "profile") {
         m.kind = MeasuredSeries::Kind::Profile;
-        m.time = parseNumber(ini, s, "time");
+        m.time = ini.requireNumber(s, "time");
         for (auto& p : m.points) p = {p.x * length, p.y * length};
     } else {
         throw InputError(fmt::format("{}: [{}] kind = '{}': valid kinds are front, profile",
