@@ -44,12 +44,8 @@ void Foam::functionObjects::collapseDiagnostics::findProbeCells
 Foam::tmp<Foam::volScalarField>
 Foam::functionObjects::collapseDiagnostics::dynamicPressure() const
 {
-    const uniformDimensionedVectorField g
-    (
-        IOobject("g", time_.constant(), mesh_, IOobject::MUST_READ, IOobject::NO_WRITE, false)
-    );
     const volScalarField& p = lookupObject<volScalarField>(pName_);
-    return p - dimensionedScalar("rhoF", dimDensity, rhoF_)*(g & mesh_.C());
+    return p - dimensionedScalar("rhoF", dimDensity, rhoF_)*(g_ & mesh_.C());
 }
 
 
@@ -140,7 +136,22 @@ Foam::functionObjects::collapseDiagnostics::collapseDiagnostics
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
-    writeFile(mesh_, name, typeName, dict)
+    writeFile(mesh_, name, typeName, dict),
+    g_
+    (
+        uniformDimensionedVectorField
+        (
+            IOobject
+            (
+                "g",
+                runTime.constant(),
+                mesh_,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        )
+    )
 {
     read(dict);
     if (Pstream::master())

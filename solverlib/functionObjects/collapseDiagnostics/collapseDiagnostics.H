@@ -52,6 +52,7 @@ SourceFiles
 #include "fvMeshFunctionObject.H"
 #include "writeFile.H"
 #include "volFieldsFwd.H"
+#include "dimensionedVector.H"
 
 namespace Foam
 {
@@ -75,6 +76,9 @@ class collapseDiagnostics
         scalar rhoS_;
         scalarList levels_;
         scalarList bedProbes_;
+
+        //- Gravity from constant/g, read once
+        dimensionedVector g_;
 
         //- Cell of each bed probe on this processor (-1 elsewhere)
         labelList probeCells_;
