@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace gc::closures {
@@ -71,7 +72,9 @@ double tauPStarRichardsonZaki(double c, double Re, double n) {
 }
 
 double tauPStarEngelund(double c, double Re, double aE, double bE) {
-    return 1.0 / (aE * c * c + bE * Re);  // Eq. (24)
+    // Eq. (24); at c = Re_p = 0 it is infinite (no drag): kept finite and
+    // huge, so that floating-point traps in the solver do not fire.
+    return 1.0 / std::max(aE * c * c + bE * Re, std::numeric_limits<double>::min());
 }
 
 double tauPStarCamenen(double c, double Re, const ResponseTimeParameters& p) {

@@ -31,7 +31,7 @@ const std::vector<std::string>& responseTimeModelNames();
 double settlingDragDenominator(double Re);
 
 double tauPStarRichardsonZaki(double c, double Re, double n);              // Eq. (23)
-double tauPStarEngelund(double c, double Re, double aE, double bE);       // Eq. (24)
+double tauPStarEngelund(double c, double Re, double aE, double bE);       // Eq. (24), finite at c = Re = 0
 double tauPStarCamenen(double c, double Re, const ResponseTimeParameters& p);  // Eq. (26)
 
 // Roots of Eq. (28) in (0, c_m), ascending: two below Re_p ~ 8.1, one above.

@@ -63,6 +63,14 @@ double frictionCoefficient(double I, const ModelParameters& p) {
     return p.eta1 + (p.eta2 - p.eta1) / (1.0 + p.I0 / I);
 }
 
+double frictionCoefficientAt(double c, double ps, double D, const ModelParameters& p,
+                             const Material& m) {
+    if (!(D > 0.0)) throw std::domain_error("frictionCoefficientAt: D must be > 0");
+    // Numerator of I = I_v + a I_i^2 over the weight c p_s (Sect. 2.2)
+    const double N = 2.0 * m.rhoF * m.nuF * D + 4.0 * p.a * m.d * m.d * D * D * m.rhoS;
+    return p.eta1 + (p.eta2 - p.eta1) * N / (N + p.I0 * c * ps);  // Eq. (14)
+}
+
 double steadyShearConcentration(double I, const ModelParameters& p) {
     return p.cc / (1.0 + p.b * std::sqrt(I));  // Eq. (15)
 }

@@ -35,6 +35,13 @@ double combinedNumber(double c, double ps, double D, const ModelParameters& p, c
 // Friction coefficient eta(I), Eq. (14): eta_1 at I = 0, eta_2 as I -> inf.
 double frictionCoefficient(double I, const ModelParameters& p);
 
+// eta(I) of Eq. (14) at I = I_v + a I_i^2 of (c, p_s, D), written as
+// eta_1 + (eta_2 - eta_1) N / (N + I_o c p_s) with I = N / (c p_s): no
+// division by c p_s, so no overflow where the solid pressure vanishes (the
+// solver runs with floating-point traps on). Requires D > 0.
+double frictionCoefficientAt(double c, double ps, double D, const ModelParameters& p,
+                             const Material& m);
+
 // Concentration of steady shear at number I, Eq. (15): the law Eq. (16) inverts.
 double steadyShearConcentration(double I, const ModelParameters& p);
 

@@ -2,6 +2,7 @@
 # library that the solver links and controlDict can load.
 add_library(granularCollapseModels SHARED
     granularProperties/granularProperties.C
+    granularRheology/granularRheology.C
     particleResponseTime/particleResponseTime/particleResponseTime.C
     particleResponseTime/particleResponseTime/particleResponseTimeNew.C
     particleResponseTime/RichardsonZaki/RichardsonZaki.C
@@ -10,6 +11,7 @@ add_library(granularCollapseModels SHARED
     particleResponseTime/LeeHuangPiecewise/LeeHuangPiecewise.C)
 target_include_directories(granularCollapseModels PUBLIC
     ${CMAKE_CURRENT_SOURCE_DIR}/granularProperties
+    ${CMAKE_CURRENT_SOURCE_DIR}/granularRheology
     ${CMAKE_CURRENT_SOURCE_DIR}/particleResponseTime/particleResponseTime
     ${CMAKE_CURRENT_SOURCE_DIR}/particleResponseTime/LeeHuang)
 target_link_libraries(granularCollapseModels

@@ -146,3 +146,9 @@ TEST(ResponseTime, ModelNamesRoundTrip) {
     }
     EXPECT_THROW(cl::parseResponseTimeModel("stokes"), std::invalid_argument);
 }
+
+TEST(ResponseTime, EngelundStaysFiniteWithoutSolidAndFlow) {
+    const double value = cl::tauPStarEngelund(0.0, 0.0, 5000, 3.6);
+    EXPECT_TRUE(std::isfinite(value));
+    EXPECT_GT(value, 1e300);
+}

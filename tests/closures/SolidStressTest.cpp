@@ -101,3 +101,19 @@ TEST(TurbulenceCorrelation, Eq7) {
     EXPECT_NEAR(cl::turbulenceCorrelation(0.165, 1.0, 1.0, 0.055), 0.25, 1e-15);
     EXPECT_NEAR(cl::turbulenceCorrelation(1.0, 0.0, 0.0, 1.0), 0.5, 1e-15);
 }
+
+TEST(FrictionCoefficient, OverflowFreeFormEqualsEq14) {
+    for (double c : {0.3, 0.55, 0.58}) {
+        for (double D : {1e-6, 0.1, 10.0}) {
+            for (double ps : {1e-3, 10.0, 1e5}) {
+                const double I = cl::combinedNumber(c, ps, D, kTable1, kCase2);
+                EXPECT_NEAR(cl::frictionCoefficientAt(c, ps, D, kTable1, kCase2),
+                            cl::frictionCoefficient(I, kTable1), 1e-12)
+                    << c << " " << D << " " << ps;
+            }
+        }
+    }
+    // No solid pressure: I -> inf, eta -> eta_2, without an infinity on the way.
+    EXPECT_DOUBLE_EQ(cl::frictionCoefficientAt(0.3, 0.0, 1e-6, kTable1, kCase2), 0.82);
+    EXPECT_DOUBLE_EQ(cl::frictionCoefficientAt(0.3, 1e-320, 1e-6, kTable1, kCase2), 0.82);
+}

@@ -1,0 +1,104 @@
+#include "granularRheology.H"
+#include "granularProperties.H"
+#include "fvcGrad.H"
+#include "zeroGradientFvPatchFields.H"
+#include "closures/SolidStress.hpp"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+Foam::volScalarField cellField
+(
+    const Foam::fvMesh& mesh,
+    const Foam::word& name,
+    const Foam::dimensionSet& dims,
+    Foam::IOobject::writeOption write = Foam::IOobject::NO_WRITE
+)
+{
+    return Foam::volScalarField
+    (
+        Foam::IOobject(name, mesh.time().timeName(), mesh, Foam::IOobject::NO_READ, write),
+        mesh,
+        Foam::dimensionedScalar(name, dims, 0),
+        Foam::zeroGradientFvPatchScalarField::typeName
+    );
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::granularRheology::granularRheology
+(
+    const fvMesh& mesh,
+    const dictionary& dict,
+    const gc::closures::Material& material
+)
+:
+    material_(material),
+    params_(granularProperties::readModelParameters(dict)),
+    DSmall_(dict.lookupOrDefault<scalar>("DSmall", 1e-6)),
+    nuMax_(dict.lookupOrDefault<scalar>("nuMax", 1)),
+    cGap_(dict.lookupOrDefault<scalar>("cGap", 1e-3)),
+    pse_(cellField(mesh, "pse", dimPressure, IOobject::AUTO_WRITE)),
+    psr_(cellField(mesh, "psr", dimPressure, IOobject::AUTO_WRITE)),
+    cPsePrime_(cellField(mesh, "cPsePrime", dimPressure)),
+    nus_(cellField(mesh, "nus", dimViscosity, IOobject::AUTO_WRITE))
+{
+    if (DSmall_ <= 0 || nuMax_ <= 0 || cGap_ <= 0 || cGap_ >= params_.cc)
+    {
+        FatalIOErrorInFunction(dict)
+            << "DSmall (" << DSmall_ << ") and nuMax (" << nuMax_
+            << ") must be > 0, and 0 < cGap (" << cGap_ << ") < c_c"
+            << exit(FatalIOError);
+    }
+    Info<< "Solid rheology: DSmall " << DSmall_ << ", nuMax " << nuMax_
+        << ", cGap " << cGap_ << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::granularRheology::correct
+(
+    const volScalarField& c,
+    const volVectorField& Us
+)
+{
+    namespace cl = gc::closures;
+
+    // Second invariant D = sqrt(D:D/2), regularised (docs/physics.md)
+    const volScalarField D
+    (
+        sqrt(0.5*magSqr(symm(fvc::grad(Us)))
+      + dimensionedScalar("DSmall2", dimless/sqr(dimTime), sqr(DSmall_)))
+    );
+    const scalar cCap = params_.cc - cGap_;
+
+    forAll(c, i)
+    {
+        const scalar ci = max(c[i], scalar(0));
+        pse_[i] = cl::elasticPressure(ci, params_);                      // Eq. (13)
+        cPsePrime_[i] = pse_[i] + ci*cl::elasticPressureDerivative(ci, params_);
+        psr_[i] = cl::rheologicalPressure(min(ci, cCap), D[i], params_, material_);  // Eq. (16)
+        const scalar eta = cl::frictionCoefficientAt
+        (
+            ci, pse_[i] + psr_[i], D[i], params_, material_
+        );                                                               // Eq. (14)
+        nus_[i] = min
+        (
+            cl::viscoPlasticViscosity(psr_[i], pse_[i], eta, D[i], material_),
+            nuMax_
+        );                                                               // Eq. (17)
+    }
+    pse_.correctBoundaryConditions();
+    psr_.correctBoundaryConditions();
+    cPsePrime_.correctBoundaryConditions();
+    nus_.correctBoundaryConditions();
+}
+
+
+// ************************************************************************* //

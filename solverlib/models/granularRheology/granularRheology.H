@@ -1,0 +1,100 @@
+/*---------------------------------------------------------------------------*\
+  granular-collapse: two-phase granular flow for OpenFOAM v1912
+-------------------------------------------------------------------------------
+Class
+    Foam::granularRheology
+
+Description
+    Pressure and viscosity of the solid phase (Sect. 2.2 of Lee & Huang), as
+    cell fields evaluated with the shared closures: elastic pressure p_se
+    (Eq. 13) and its stiffness d(c p_se)/dc, rheological pressure p_sr
+    (Eq. 16) and the visco-plastic viscosity nu_sv (Eq. 17) with eta(I)
+    (Eq. 14). Laminar: the turbulent parts p_st, nu_st (Eqs. 11, 12) are zero.
+
+    Regularisation (docs/numerics.md): D -> sqrt(D^2 + DSmall^2) in Eqs.
+    (16)-(17), nu_sv capped at nuMax, and c capped at c_c - cGap in Eq. (16),
+    whose (c_c - c)^-2 is singular at c_c.
+
+Usage
+    In constant/granularProperties, besides the Table 1 parameters:
+    \verbatim
+    DSmall  1e-6;   // [1/s]
+    nuMax   1;      // [m2/s]
+    cGap    1e-3;   // Eq. (16) is evaluated at min(c, c_c - cGap)
+    \endverbatim
+
+SourceFiles
+    granularRheology.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularRheology_H
+#define granularRheology_H
+
+#include "volFields.H"
+#include "closures/Parameters.hpp"
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class granularRheology Declaration
+\*---------------------------------------------------------------------------*/
+
+class granularRheology
+{
+    // Private data
+
+        const gc::closures::Material material_;
+        const gc::closures::ModelParameters params_;
+        const scalar DSmall_;
+        const scalar nuMax_;
+        const scalar cGap_;
+
+        //- Elastic pressure p_se, Eq. (13) [Pa]
+        volScalarField pse_;
+
+        //- Rheological pressure p_sr, Eq. (16) [Pa]
+        volScalarField psr_;
+
+        //- d(c p_se)/dc: the stiffness behind the implicit consolidation term [Pa]
+        volScalarField cPsePrime_;
+
+        //- Solid kinematic viscosity nu_s = nu_sv, Eq. (17) [m2/s]
+        volScalarField nus_;
+
+
+public:
+
+    // Constructors
+
+        granularRheology
+        (
+            const fvMesh& mesh,
+            const dictionary& dict,
+            const gc::closures::Material& material
+        );
+
+
+    // Member Functions
+
+        const gc::closures::ModelParameters& parameters() const
+        {
+            return params_;
+        }
+
+        //- Re-evaluates every field from the concentration and solid velocity
+        void correct(const volScalarField& c, const volVectorField& Us);
+
+        const volScalarField& pse() const { return pse_; }
+        const volScalarField& psr() const { return psr_; }
+        const volScalarField& cPsePrime() const { return cPsePrime_; }
+        const volScalarField& nus() const { return nus_; }
+};
+
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,126 @@
+// Fields, properties and models of granularTwoPhaseFoam.
+
+Info<< "Reading constant/granularProperties" << endl;
+IOdictionary granularProperties
+(
+    IOobject
+    (
+        "granularProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ_IF_MODIFIED,
+        IOobject::NO_WRITE
+    )
+);
+
+#include "readGravitationalAcceleration.H"
+
+const gc::closures::Material material
+(
+    granularProperties::readMaterial(granularProperties, mag(g).value())
+);
+const dimensionedScalar rhoF("rhoF", dimDensity, material.rhoF);
+const dimensionedScalar rhoS("rhoS", dimDensity, material.rhoS);
+const dimensionedScalar nuF("nuF", dimViscosity, material.nuF);
+
+granularRheology rheology(mesh, granularProperties, material);
+const scalar cc = rheology.parameters().cc;
+const scalar c0 = rheology.parameters().c0;
+
+autoPtr<particleResponseTime> responseTime
+(
+    particleResponseTime::New
+    (
+        granularProperties.subDict("particleResponseTime"),
+        material
+    )
+);
+
+// Residual concentration: keeps the solid momentum equation defined where
+// c -> 0 (docs/numerics.md)
+const dimensionedScalar cResidual
+(
+    "cResidual",
+    dimless,
+    granularProperties.lookupOrDefault<scalar>("cResidual", 1e-6)
+);
+
+Info<< "Reading field c (solid volume fraction)" << endl;
+volScalarField c
+(
+    IOobject("c", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+Info<< "Reading field Us (solid velocity)" << endl;
+volVectorField Us
+(
+    IOobject("Us", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+Info<< "Reading field Uf (fluid velocity)" << endl;
+volVectorField Uf
+(
+    IOobject("Uf", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+Info<< "Reading field p_rgh (dynamic pore pressure p - rho_f g.x)" << endl;
+volScalarField p_rgh
+(
+    IOobject("p_rgh", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+// Total pore pressure p_f, for output and the diagnostics
+volScalarField p
+(
+    IOobject("p", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+    p_rgh + rhoF*(g & mesh.C())
+);
+
+// Volumetric face fluxes of each phase's velocity
+surfaceScalarField phis
+(
+    IOobject("phis", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    fvc::flux(Us)
+);
+surfaceScalarField phif
+(
+    IOobject("phif", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    fvc::flux(Uf)
+);
+
+// Drag: tau_p and the momentum exchange coefficient K = c rho_s / tau_p
+volScalarField tauP
+(
+    IOobject("tauP", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+    mesh,
+    dimensionedScalar("tauP", dimTime, 1),
+    zeroGradientFvPatchScalarField::typeName
+);
+volScalarField K
+(
+    IOobject("K", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar("K", dimDensity/dimTime, 0),
+    zeroGradientFvPatchScalarField::typeName
+);
+
+// Solid face velocity per unit face force, from the last pressure solve
+// (faceCoefficients.H); zero until the first one
+surfaceScalarField solidFaceMobility
+(
+    IOobject("solidFaceMobility", runTime.timeName(), mesh),
+    mesh,
+    dimensionedScalar("zero", dimVolume*dimTime/dimMass, 0)
+);
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p_rgh, pimple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p_rgh.name());
+
+// Solid mass at the start, for the conservation check
+const scalar solidVolume0 = fvc::domainIntegrate(c).value();

@@ -1,0 +1,116 @@
+/*---------------------------------------------------------------------------*\
+  granular-collapse: two-phase granular flow for OpenFOAM v1912
+-------------------------------------------------------------------------------
+Application
+    granularTwoPhaseFoam
+
+Description
+    Two-phase (fluid + grains) solver for dense submerged granular flows:
+    the rheology-based model of Lee & Huang, Eqs. (1)-(4) with the solid
+    pressure of Eqs. (8), (13), (16), the solid stress of Eqs. (9), (10),
+    (14), (17), and the particle response time of Eqs. (23), (24), (27) or
+    (C.1), runtime-selectable. Laminar fluid stress.
+
+    Per time step, iterated PIMPLE-style (docs/numerics.md):
+      1. solid mass (Eq. 3) with the elastic pressure implicit in c,
+      2. closures at the new state,
+      3. momentum matrices of both phases without drag and face forces,
+      4. drag eliminated on faces, pore-pressure equation from the
+         divergence-free mixture flux, face fluxes, cell velocities.
+
+    Fields: c, Us, Uf, p_rgh (= p - rho_f g.x, the dynamic pore pressure
+    p_f^d of Sect. 4.4), and p written for output.
+
+Usage
+    granularTwoPhaseFoam [-parallel]
+    with constant/granularProperties (see granularProperties.H,
+    particleResponseTime.H, granularRheology.H) and, in controlDict,
+    maxCo, maxCoDense (c > c_o), maxDeltaT, minDeltaT.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "pimpleControl.H"
+#include "constrainHbyA.H"
+#include "zeroGradientFvPatchFields.H"
+#include "granularProperties.H"
+#include "granularRheology.H"
+#include "particleResponseTime.H"
+
+#include <cmath>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Two-phase solver for submerged granular flows (Lee & Huang model)"
+    );
+
+    #include "postProcess.H"
+
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+
+    pimpleControl pimple(mesh);
+
+    #include "createFields.H"
+    #include "createPhaseTimeControls.H"
+    #include "phaseCourantNo.H"
+    #include "setInitialDeltaT.H"
+
+    #include "updateClosures.H"
+
+    const scalar startTime = runTime.value();
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (runTime.run())
+    {
+        #include "readPhaseTimeControls.H"
+        #include "phaseCourantNo.H"
+        #include "setPhaseDeltaT.H"
+
+        ++runTime;
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        while (pimple.loop())
+        {
+            // 1. Solid mass, Eq. (3)
+            #include "solidMassEqn.H"
+
+            // 2. Drag and solid stress at the new concentration
+            #include "updateClosures.H"
+
+            // 3. Momentum, Eqs. (2) and (4), without drag and face forces
+            #include "momentumEqns.H"
+            #include "faceCoefficients.H"
+
+            // 4. Pore pressure and fluxes, drag implicit for both phases
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+        }
+
+        #include "checkRun.H"
+
+        runTime.write();
+
+        const scalar done = runTime.value() - startTime;
+        const scalar eta = done > 0
+            ? runTime.elapsedClockTime()*(runTime.endTime().value() - runTime.value())/done
+            : 0;
+        Info<< "ExecutionTime = " << runTime.elapsedCpuTime() << " s"
+            << "  ClockTime = " << runTime.elapsedClockTime() << " s"
+            << "  ETA = " << eta << " s" << nl << endl;
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //

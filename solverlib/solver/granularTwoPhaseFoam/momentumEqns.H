@@ -1,0 +1,39 @@
+// Momentum of each phase, Eqs. (2) and (4), per unit volume and without
+// the drag exchange, the pore-pressure gradient, gravity and the solid
+// pressure: those act on faces in pEqn.H, where the drag is made implicit
+// for both phases at once (partial elimination). Laminar fluid stress.
+
+const volScalarField cEff("cEff", max(c, cResidual));
+const volScalarField alphaF("alphaF", 1 - c);
+
+// c T^s with T^s of Eq. (9): mu_s = c rho_s nu_s
+const volScalarField muS("muS", c*rhoS*rheology.nus());
+const volScalarField muF("muF", alphaF*rhoF*nuF);
+
+fvVectorMatrix UsEqn
+(
+    cEff()*rhoS*(fvm::ddt(Us) + fvm::div(phis, Us) - fvm::Sp(fvc::div(phis), Us))
+  - fvm::laplacian(muS, Us)
+  - fvc::div(muS*dev2(T(fvc::grad(Us))))
+);
+
+fvVectorMatrix UfEqn
+(
+    alphaF()*rhoF*(fvm::ddt(Uf) + fvm::div(phif, Uf) - fvm::Sp(fvc::div(phif), Uf))
+  - fvm::laplacian(muF, Uf)
+  - fvc::div(muF*dev2(T(fvc::grad(Uf))))
+);
+
+UsEqn.relax();
+UfEqn.relax();
+
+// Face forces other than drag, per face: F . S_f [N]
+#include "faceForces.H"
+
+if (pimple.momentumPredictor())
+{
+    // Predictors with the drag implicit in the own velocity only; they give
+    // the matrices' H operators better velocities to act on
+    solve(UsEqn + fvm::Sp(K, Us) == K*Uf + fvc::reconstruct(solidForces));
+    solve(UfEqn + fvm::Sp(K, Uf) == K*Us + fvc::reconstruct(fluidForces));
+}

@@ -1,0 +1,54 @@
+// Pore pressure and face fluxes. With the drag eliminated on faces
+// (faceCoefficients.H), the flux of each phase is linear in snGrad(p_d);
+// the mixture flux c u_s + (1 - c) u_f must be divergence-free (sum of
+// Eqs. 1 and 3 for incompressible phases), which gives the pressure
+// equation. Cell velocities are reconstructed from the face fluxes.
+{
+    // Everything but the pore pressure, as R . S_f per face
+    const surfaceScalarField Rs("Rs", Asf*fvc::flux(constrainHbyA(UsEqn.H()/As, Us, p_rgh)) + solidBodyForces);
+    const surfaceScalarField Rf("Rf", Aff*fvc::flux(constrainHbyA(UfEqn.H()/Af, Uf, p_rgh)));
+
+    surfaceScalarField phisStar("phisStar", solidMobility*Rs + crossMobility*Rf);
+    surfaceScalarField phifStar("phifStar", fluidMobility*Rf + crossMobility*Rs);
+
+    // Closed walls: the boundary fluxes are those of the velocity conditions
+    forAll(mesh.boundary(), patchi)
+    {
+        phisStar.boundaryFieldRef()[patchi] =
+            Us.boundaryField()[patchi] & mesh.Sf().boundaryField()[patchi];
+        phifStar.boundaryFieldRef()[patchi] =
+            Uf.boundaryField()[patchi] & mesh.Sf().boundaryField()[patchi];
+    }
+
+    // Response of each phase's flux to -snGrad(p_d)|S_f|
+    const surfaceScalarField Ds("Ds", solidMobility*cf + crossMobility*(1 - cf));
+    const surfaceScalarField Df("Df", fluidMobility*(1 - cf) + crossMobility*cf);
+    const surfaceScalarField Dp("Dp", cf*Ds + (1 - cf)*Df);
+    const surfaceScalarField phiStar("phiStar", cf*phisStar + (1 - cf)*phifStar);
+
+    while (pimple.correctNonOrthogonal())
+    {
+        fvScalarMatrix pEqn
+        (
+            fvm::laplacian(Dp, p_rgh) == fvc::div(phiStar)
+        );
+        pEqn.setReference(pRefCell, pRefValue);
+        pEqn.solve();
+
+        if (pimple.finalNonOrthogonalIter())
+        {
+            const surfaceScalarField gradPdFlux(pEqn.flux()/Dp);
+            phis = phisStar - Ds*gradPdFlux;
+            phif = phifStar - Df*gradPdFlux;
+        }
+    }
+
+    Us = fvc::reconstruct(phis);
+    Us.correctBoundaryConditions();
+    Uf = fvc::reconstruct(phif);
+    Uf.correctBoundaryConditions();
+
+    solidFaceMobility = solidMobility;
+
+    p = p_rgh + rhoF*(g & mesh.C());
+}
