@@ -33,3 +33,19 @@ foreach(ranks 1 2)
         ENVIRONMENT "${GC_OPENFOAM_ENV};LD_LIBRARY_PATH=$<TARGET_FILE_DIR:granularCollapseFunctionObjects>"
         FIXTURES_REQUIRED tankCase RESOURCE_LOCK tankCase)
 endforeach()
+
+# The solver on small cases: analytic settling, and a coarse Case 2 smoke
+# test with divergence detection. Scripts find the solver through PATH and
+# the function objects through LD_LIBRARY_PATH.
+set(GC_SOLVER_ENV
+    "${GC_OPENFOAM_ENV}"
+    "PATH=$<TARGET_FILE_DIR:granularTwoPhaseFoam>:$ENV{PATH}"
+    "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:granularCollapseFunctionObjects>")
+add_test(NAME openfoam.solver.settlingVelocity
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/settling_test.sh
+        ${CMAKE_CURRENT_SOURCE_DIR}/cases/settling ${GC_TEST_CASES}/solver)
+add_test(NAME openfoam.solver.looseCollapseSmoke
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/collapse_smoke_test.sh
+        ${PROJECT_SOURCE_DIR}/cases/case2-loose ${GC_TEST_CASES}/solver)
+set_tests_properties(openfoam.solver.settlingVelocity openfoam.solver.looseCollapseSmoke
+    PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")

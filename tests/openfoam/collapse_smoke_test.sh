@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Case 2 (loose column) on a coarse 5 mm grid for 0.1 s: the run finishes,
+# solid mass is conserved to the paper's 1e-5, the column contracts (c_max
+# rises above c_i = 0.553, Fig. 8a) with a positive excess pore pressure at
+# the bed under it (Figs. 4, 7), and it starts to collapse (H falls, L grows
+# from their initial 4.8 cm and 6 cm). Then the same case started at
+# c = 0.59 > c_c must stop as diverged with a message and a non-zero status.
+# Usage: collapse_smoke_test.sh <case2-loose case> <work dir>
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+case_dir=$2/loose5mm
+copy_case "$1" "$case_dir"
+sed -i 's/(150 50 1)/(60 20 1)/' "$case_dir/system/blockMeshDict"
+sed -i 's/^endTime .*/endTime         0.1;/; s/^writeInterval .*/writeInterval   0.1;/' "$case_dir/system/controlDict"
+copy_case "$case_dir" "$case_dir.run"
+mesh_case "$case_dir.run"
+run_solver "$case_dir.run"
+
+mass=$(grep "Solid mass relative change" "$case_dir.run/log.solver" | tail -1 | awk '{print ($NF < 0 ? -$NF : $NF)}')
+check "relative solid mass change" "$mass" lt 1e-5
+check "c_max [-]" "$(diagnostics_column "$case_dir.run" c_max)" gt 0.5535
+check "bed p_d under the column [Pa]" "$(diagnostics_column "$case_dir.run" 'pd_bed(x=0.02)')" gt 10
+check "H(c=0.5) [m]" "$(diagnostics_column "$case_dir.run" 'H(c=0.5)')" lt 0.0475
+check "L(c=0.5) [m]" "$(diagnostics_column "$case_dir.run" 'L(c=0.5)')" gt 0.0580
+
+# Divergence detection: a column denser than c_c
+bad=$case_dir.tooDense
+copy_case "$case_dir" "$bad"
+sed -i 's/volScalarFieldValue c 0.553/volScalarFieldValue c 0.59/' "$bad/system/setFieldsDict"
+mesh_case "$bad"
+if (cd "$bad" && granularTwoPhaseFoam > log.solver 2>&1); then
+    echo "a column at c = 0.59 > c_c ran to the end"; exit 1
+fi
+grep -q "run diverged at t = .*solid fraction outside \[0, c_c)" "$bad/log.solver" \
+    || { echo "no divergence message:"; tail -20 "$bad/log.solver"; exit 1; }
+echo "c = 0.59 > c_c stopped as diverged: ok"

@@ -1,0 +1,53 @@
+# Helpers for the OpenFOAM case tests (sourced).
+
+# copy_case <source case> <destination>: a fresh copy of a case's files
+copy_case() {
+    rm -rf "$2" && mkdir -p "$(dirname "$2")" && cp -r "$1" "$2"
+}
+
+# mesh_case <case>: blockMesh, and setFields when the case has a setFieldsDict
+mesh_case() {
+    (cd "$1" && blockMesh > log.blockMesh 2>&1) || { cat "$1/log.blockMesh"; return 1; }
+    if [ -f "$1/system/setFieldsDict" ]; then
+        (cd "$1" && setFields > log.setFields 2>&1) || { cat "$1/log.setFields"; return 1; }
+    fi
+}
+
+# run_solver <case>: granularTwoPhaseFoam, failing with the tail of its log
+run_solver() {
+    (cd "$1" && granularTwoPhaseFoam > log.solver 2>&1) || { tail -40 "$1/log.solver"; return 1; }
+    if grep -q "Could not open library" "$1/log.solver"; then
+        grep -A2 "Could not open library" "$1/log.solver"; return 1
+    fi
+}
+
+# vector_component <field file> <cell index> <component 1-3>: one entry of a
+# written nonuniform vector internalField
+vector_component() {
+    awk -v want="$2" -v comp="$3" '
+        /^internalField/ { inside = 1; next }
+        inside && /^[(]/ { n++ }
+        inside && n == want + 1 { gsub(/[()]/, ""); split($0, v, " "); print v[comp]; exit }
+    ' "$1"
+}
+
+# diagnostics_column <case> <column name>: last value of a collapseDiagnostics column
+diagnostics_column() {
+    awk -v name="$2" '
+        /^# Time/ { sub(/^# /, ""); n = split($0, h, /\t/); for (i = 1; i <= n; i++) { gsub(/ /, "", h[i]); if (h[i] == name) col = i } }
+        !/^#/ { last = $col }
+        END { if (!col) { print "no column " name > "/dev/stderr"; exit 1 } print last }
+    ' "$1"/postProcessing/collapse/0/collapseDiagnostics.dat
+}
+
+# check <name> <value> <op> <bound>: op is lt, gt or a relative tolerance "within:<expected>"
+check() {
+    awk -v name="$1" -v v="$2" -v op="$3" -v b="$4" 'BEGIN {
+        ok = 0
+        if (op == "lt") ok = (v + 0 < b + 0)
+        else if (op == "gt") ok = (v + 0 > b + 0)
+        else if (op == "near") { split(b, e, ":"); d = v - e[1]; if (d < 0) d = -d; t = e[2] * (e[1] < 0 ? -e[1] : e[1]); ok = (d <= t) }
+        printf "%-40s %s %s %s: %s\n", name, v, op, b, ok ? "ok" : "FAILED"
+        exit !ok
+    }'
+}
