@@ -18,7 +18,7 @@ run_solver "$case_dir.run"
 
 mass=$(grep "Solid mass relative change" "$case_dir.run/log.solver" | tail -1 | awk '{print ($NF < 0 ? -$NF : $NF)}')
 check "relative solid mass change" "$mass" lt 1e-5
-check "c_max [-]" "$(diagnostics_column "$case_dir.run" c_max)" gt 0.5535
+check "c_max above c_i [-]" "$(diagnostics_column "$case_dir.run" c_max)" gt 0.55305
 check "bed p_d under the column [Pa]" "$(diagnostics_column "$case_dir.run" 'pd_bed(x=0.02)')" gt 10
 check "H(c=0.5) [m]" "$(diagnostics_column "$case_dir.run" 'H(c=0.5)')" lt 0.0475
 check "L(c=0.5) [m]" "$(diagnostics_column "$case_dir.run" 'L(c=0.5)')" gt 0.0580

@@ -1,6 +1,7 @@
 #include "granularRheology.H"
 #include "granularProperties.H"
 #include "fvcGrad.H"
+#include "surfaceInterpolate.H"
 #include "zeroGradientFvPatchFields.H"
 #include "closures/SolidStress.hpp"
 
@@ -98,6 +99,31 @@ void Foam::granularRheology::correct
     psr_.correctBoundaryConditions();
     cPsePrime_.correctBoundaryConditions();
     nus_.correctBoundaryConditions();
+}
+
+
+Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::faceStiffness
+(
+    const volScalarField& c
+) const
+{
+    const fvMesh& mesh = c.mesh();
+    tmp<surfaceScalarField> tstiffness(fvc::interpolate(cPsePrime_));
+    surfaceScalarField& stiffness = tstiffness.ref();
+    const labelUList& owner = mesh.owner();
+    const labelUList& neighbour = mesh.neighbour();
+
+    forAll(owner, facei)
+    {
+        const label o = owner[facei];
+        const label n = neighbour[facei];
+        const scalar dc = c[n] - c[o];
+        if (mag(dc) > 1e-9)
+        {
+            stiffness[facei] = (c[n]*pse_[n] - c[o]*pse_[o])/dc;
+        }
+    }
+    return tstiffness;
 }
 
 

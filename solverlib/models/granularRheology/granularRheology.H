@@ -86,6 +86,13 @@ public:
         //- Re-evaluates every field from the concentration and solid velocity
         void correct(const volScalarField& c, const volVectorField& Us);
 
+        //- d(c p_se)/dc on faces as the secant between the two cells,
+        //- (c p_se)_N - (c p_se)_O over c_N - c_O (the tangent where they are
+        //- equal): linearised with it, the elastic flux at the current c is
+        //- exact even across the column's surface, where c p_se(c) is far
+        //- from linear over one cell
+        tmp<surfaceScalarField> faceStiffness(const volScalarField& c) const;
+
         const volScalarField& pse() const { return pse_; }
         const volScalarField& psr() const { return psr_; }
         const volScalarField& cPsePrime() const { return cPsePrime_; }

@@ -117,6 +117,14 @@ surfaceScalarField solidFaceMobility
     dimensionedScalar("zero", dimVolume*dimTime/dimMass, 0)
 );
 
+// Solid face flux without the elastic-pressure part, which solidMassEqn.H
+// adds implicitly in c
+surfaceScalarField phisNonElastic
+(
+    IOobject("phisNonElastic", runTime.timeName(), mesh),
+    phis
+);
+
 label pRefCell = 0;
 scalar pRefValue = 0.0;
 setRefCell(p_rgh, pimple.dict(), pRefCell, pRefValue);

@@ -4,14 +4,23 @@
 // Eq. (2): -(1 - c) grad p_d. (p_d = p_f - rho_f g.x absorbs rho_f g.)
 
 const surfaceScalarField cf("cf", fvc::interpolate(c));
-const volScalarField cPs("cPs", c*(rheology.pse() + rheology.psr()));
 const surfaceScalarField snGradPdMagSf(fvc::snGrad(p_rgh)*mesh.magSf());
+
+// The elastic part of grad(c p_s), kept apart: solidMassEqn.H treats it
+// implicitly in c
+const surfaceScalarField elasticForces
+(
+    "elasticForces",
+    -fvc::snGrad(c*rheology.pse())*mesh.magSf()
+);
 
 // Without the pore pressure: the part pEqn.H keeps explicit
 const surfaceScalarField solidBodyForces
 (
     "solidBodyForces",
-    cf*(rhoS - rhoF)*(g & mesh.Sf()) - fvc::snGrad(cPs)*mesh.magSf()
+    cf*(rhoS - rhoF)*(g & mesh.Sf())
+  - fvc::snGrad(c*rheology.psr())*mesh.magSf()
+  + elasticForces
 );
 const surfaceScalarField solidForces("solidForces", solidBodyForces - cf*snGradPdMagSf);
 const surfaceScalarField fluidForces("fluidForces", -(1 - cf)*snGradPdMagSf);

@@ -33,6 +33,7 @@ Usage
 #include "pimpleControl.H"
 #include "constrainHbyA.H"
 #include "zeroGradientFvPatchFields.H"
+#include "upwind.H"
 #include "granularProperties.H"
 #include "granularRheology.H"
 #include "particleResponseTime.H"

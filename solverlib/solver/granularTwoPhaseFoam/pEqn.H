@@ -48,7 +48,10 @@
     Uf = fvc::reconstruct(phif);
     Uf.correctBoundaryConditions();
 
+    // For the next solid mass solve: the face mobility, and the solid flux
+    // without its explicit elastic share
     solidFaceMobility = solidMobility;
+    phisNonElastic = phis - solidMobility*elasticForces;
 
     p = p_rgh + rhoF*(g & mesh.C());
 }

@@ -1,25 +1,24 @@
 // Solid mass, Eq. (3): dc/dt + div(c u_s) = 0, conservative and implicit.
-// The elastic part of grad(c p_s) in the solid flux is made implicit in c:
-// with grad(c p_se) ~ d(c p_se)/dc grad c, the flux gains
-// -c_f M_s d(c p_se)/dc snGrad(c), M_s the solid face mobility of the last
-// pressure solve; the explicit share already in phis is removed, so that at
-// convergence only the implicit one remains. This is the advection-diffusion form of Sect. 3
-// and lifts the elastic-wave time-step limit (docs/numerics.md).
+// The elastic part of the solid flux, -M_s grad(c p_se) with M_s the solid
+// face mobility of the last pressure solve, is linearised as
+// -M_s d(c p_se)/dc grad c, d(c p_se)/dc as a secant on each face (exact at
+// the current c), and made implicit in c: a consolidation
+// diffusion. This is the advection-diffusion form of Sect. 3; it lifts the
+// elastic-wave time-step limit, and with upwind advection the matrix keeps
+// c >= 0 (docs/numerics.md).
 {
     const surfaceScalarField consolidationDiffusivity
     (
         "consolidationDiffusivity",
-        fvc::interpolate(c)*solidFaceMobility*fvc::interpolate(rheology.cPsePrime())
+        upwind<scalar>(mesh, -fvc::snGrad(c*rheology.pse())).interpolate(c)
+       *solidFaceMobility*rheology.faceStiffness(c)
     );
-    const volScalarField cPrev("cPrev", c);
 
     fvScalarMatrix cEqn
     (
         fvm::ddt(c)
-      + fvm::div(phis, c)
+      + fvm::div(phisNonElastic, c)
       - fvm::laplacian(consolidationDiffusivity, c)
-     ==
-      - fvc::laplacian(consolidationDiffusivity, cPrev)
     );
     cEqn.solve();
 
