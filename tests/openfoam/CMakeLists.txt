@@ -49,3 +49,8 @@ add_test(NAME openfoam.solver.looseCollapseSmoke
         ${PROJECT_SOURCE_DIR}/cases/case2-loose ${GC_TEST_CASES}/solver)
 set_tests_properties(openfoam.solver.settlingVelocity openfoam.solver.looseCollapseSmoke
     PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
+add_test(NAME openfoam.solver.parallelMatchesSerial
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel_test.sh
+        ${PROJECT_SOURCE_DIR}/cases/case2-loose ${GC_TEST_CASES}/solver)
+set_tests_properties(openfoam.solver.parallelMatchesSerial PROPERTIES
+    ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)

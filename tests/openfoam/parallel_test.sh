@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Case 2 on a coarse 5 mm grid to 0.2 s, serially and decomposed on 2 MPI
+# ranks: H and L of both contours within 1 % of each other (issue 3 asks this
+# of the 2 mm run; the coarse grid keeps it inside CI's time).
+# Usage: parallel_test.sh <case2-loose case> <work dir>
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+base=$2/parallel
+copy_case "$1" "$base.serial"
+sed -i 's/(150 50 1)/(60 20 1)/' "$base.serial/system/blockMeshDict"
+sed -i 's/^endTime .*/endTime         0.2;/; s/^writeInterval .*/writeInterval   0.2;/' "$base.serial/system/controlDict"
+copy_case "$base.serial" "$base.ranks2"
+cat > "$base.ranks2/system/decomposeParDict" <<'DICT'
+FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
+numberOfSubdomains 2;
+method simple;
+coeffs { n (2 1 1); }
+DICT
+
+mesh_case "$base.serial"
+run_solver "$base.serial"
+
+mesh_case "$base.ranks2"
+(cd "$base.ranks2" && decomposePar > log.decomposePar 2>&1) || { cat "$base.ranks2/log.decomposePar"; exit 1; }
+(cd "$base.ranks2" && mpirun --allow-run-as-root --oversubscribe -np 2 \
+    -x WM_PROJECT_DIR -x LD_LIBRARY_PATH -x PATH granularTwoPhaseFoam -parallel > log.solver 2>&1) \
+    || { tail -30 "$base.ranks2/log.solver"; exit 1; }
+
+for column in 'H(c=0.5)' 'L(c=0.5)' 'H(c=0.1)' 'L(c=0.1)'; do
+    serial=$(diagnostics_column "$base.serial" "$column")
+    check "$column on 2 ranks [m]" "$(diagnostics_column "$base.ranks2" "$column")" near "$serial:0.01"
+done
