@@ -4,9 +4,24 @@
 // Eqs. 1 and 3 for incompressible phases), which gives the pressure
 // equation. Cell velocities are reconstructed from the face fluxes.
 {
-    // Everything but the pore pressure, as R . S_f per face
-    const surfaceScalarField Rs("Rs", Asf*fvc::flux(constrainHbyA(UsEqn.H()/As, Us, p_rgh)) + solidBodyForces);
-    const surfaceScalarField Rf("Rf", Aff*fvc::flux(constrainHbyA(UfEqn.H()/Af, Uf, p_rgh)));
+    // Everything but the pore pressure, as R . S_f per face. ddtCorr puts the
+    // old face flux, not the interpolated old cell velocity, in the time
+    // derivative: without it the pressure absorbs their difference divided
+    // by the time step, and spikes (kPa at 2 mm) on the short steps that land
+    // on write times.
+    const surfaceScalarField Rs
+    (
+        "Rs",
+        Asf*fvc::flux(constrainHbyA(UsEqn.H()/As, Us, p_rgh))
+      + fvc::interpolate(cEff*rhoS)*fvc::ddtCorr(Us, phis)
+      + solidBodyForces
+    );
+    const surfaceScalarField Rf
+    (
+        "Rf",
+        Aff*fvc::flux(constrainHbyA(UfEqn.H()/Af, Uf, p_rgh))
+      + fvc::interpolate(alphaF*rhoF)*fvc::ddtCorr(Uf, phif)
+    );
 
     surfaceScalarField phisStar("phisStar", solidMobility*Rs + crossMobility*Rf);
     surfaceScalarField phifStar("phifStar", fluidMobility*Rf + crossMobility*Rs);
