@@ -54,3 +54,7 @@ add_test(NAME openfoam.solver.parallelMatchesSerial
         ${PROJECT_SOURCE_DIR}/cases/case2-loose ${GC_TEST_CASES}/solver)
 set_tests_properties(openfoam.solver.parallelMatchesSerial PROPERTIES
     ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)
+add_test(NAME openfoam.solver.denseDilatancySmoke
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dense_smoke_test.sh
+        ${PROJECT_SOURCE_DIR}/cases/case3-dense ${GC_TEST_CASES}/solver)
+set_tests_properties(openfoam.solver.denseDilatancySmoke PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
