@@ -1,24 +1,18 @@
-// Divergence detection: NaN, concentration outside [0, c_c), Courant
-// blow-up or a collapsing time step stop the run with a clear message and a
-// non-zero exit status. Also reports the solid mass balance.
+// Divergence detection after a time step: NaN, Courant blow-up or a
+// collapsing time step stop the run with a clear message and a non-zero
+// exit status (the solid fraction is checked after each of its solves, in
+// checkConcentration.H). Also reports the solid mass balance.
 {
-    const scalar cMin = gMin(c.primitiveField());
-    const scalar cMax = gMax(c.primitiveField());
     const scalar solidVolume = fvc::domainIntegrate(c).value();
     const scalar massChange = (solidVolume - solidVolume0)/solidVolume0;
 
     Info<< "Solid mass relative change: " << massChange << endl;
 
     word problem;
-    if (!std::isfinite(cMin + cMax) || !std::isfinite(gSumMag(Us.primitiveField()))
+    if (!std::isfinite(gSumMag(Us.primitiveField()) + gSumMag(Uf.primitiveField()))
      || !std::isfinite(gSumMag(p_rgh.primitiveField())))
     {
-        problem = "NaN or Inf in c, Us or p_rgh";
-    }
-    else if (cMin < -1e-6 || cMax >= cc)
-    {
-        problem = "solid fraction outside [0, c_c): min " + Foam::name(cMin)
-            + ", max " + Foam::name(cMax) + " (c_c = " + Foam::name(cc) + ")";
+        problem = "NaN or Inf in Us, Uf or p_rgh";
     }
     else if (CoNum > 10*maxCo)
     {

@@ -80,6 +80,7 @@ int main(int argc, char *argv[])
         {
             // 1. Solid mass, Eq. (3)
             #include "solidMassEqn.H"
+            #include "checkConcentration.H"
 
             // 2. Drag and solid stress at the new concentration
             #include "updateClosures.H"
