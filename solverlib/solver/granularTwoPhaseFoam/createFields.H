@@ -108,7 +108,7 @@ volScalarField K
     zeroGradientFvPatchScalarField::typeName
 );
 
-// Solid face velocity per unit face force, from the last pressure solve
+// Consolidation mobility of the faces, from the last pressure solve
 // (faceCoefficients.H); zero until the first one
 surfaceScalarField solidFaceMobility
 (

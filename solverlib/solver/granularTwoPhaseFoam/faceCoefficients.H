@@ -15,3 +15,15 @@ const surfaceScalarField Det("Det", Asf*Aff + Kf*(Asf + Aff));
 const surfaceScalarField solidMobility("solidMobility", (Aff + Kf)/Det);
 const surfaceScalarField crossMobility("crossMobility", Kf/Det);
 const surfaceScalarField fluidMobility("fluidMobility", (Asf + Kf)/Det);
+
+// Solid face velocity per unit solid face force when the fluid must make
+// room for it (c u_s + (1 - c) u_f = 0 across the face): from the 2x2 system,
+// u_s = F / [As + Af c^2/(1 - c)^2 + K/(1 - c)^2]. With K large this is the
+// Darcy consolidation mobility (1 - c)^2/K, not the mixture's dt/rho: a force
+// on the grains of a drag-locked packing moves them only as fast as the fluid
+// can seep. It scales the implicit elastic flux of solidMassEqn.H.
+const surfaceScalarField consolidationMobility
+(
+    "consolidationMobility",
+    1/(Asf + (Aff*sqr(cf) + Kf)/sqr(1 - cf))
+);

@@ -63,10 +63,10 @@
     Uf = fvc::reconstruct(phif);
     Uf.correctBoundaryConditions();
 
-    // For the next solid mass solve: the face mobility, and the solid flux
-    // without its explicit elastic share
-    solidFaceMobility = solidMobility;
-    phisNonElastic = phis - solidMobility*elasticForces;
+    // For the next solid mass solve: the consolidation mobility, and the
+    // solid flux without its (so estimated) elastic share
+    solidFaceMobility = consolidationMobility;
+    phisNonElastic = phis - consolidationMobility*elasticForces;
 
     p = p_rgh + rhoF*(g & mesh.C());
 }

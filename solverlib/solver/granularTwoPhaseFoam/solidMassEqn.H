@@ -1,6 +1,7 @@
 // Solid mass, Eq. (3): dc/dt + div(c u_s) = 0, conservative and implicit.
-// The elastic part of the solid flux, -M_s grad(c p_se) with M_s the solid
-// face mobility of the last pressure solve, is linearised as
+// The elastic part of the solid flux, -M_s grad(c p_se) with M_s the
+// consolidation mobility of the last pressure solve (faceCoefficients.H), is
+// linearised as
 // -M_s d(c p_se)/dc grad c, d(c p_se)/dc as a secant on each face (exact at
 // the current c), and made implicit in c: a consolidation
 // diffusion. This is the advection-diffusion form of Sect. 3; it lifts the
