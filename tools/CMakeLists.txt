@@ -9,6 +9,9 @@ add_library(gc_pipeline STATIC
     src/commands/closures/ResponseTimeOptions.cpp
     src/commands/closures/Table.cpp
     src/commands/closures/Taup.cpp
+    src/commands/generate/Generate.cpp
+    src/core/CaseSpec.cpp
+    src/core/CaseWriter.cpp
     src/core/ClosureSeries.cpp
     src/core/Comparison.cpp
     src/core/Gnuplot.cpp

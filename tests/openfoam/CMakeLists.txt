@@ -39,22 +39,25 @@ endforeach()
 # the function objects through LD_LIBRARY_PATH.
 set(GC_SOLVER_ENV
     "${GC_OPENFOAM_ENV}"
-    "PATH=$<TARGET_FILE_DIR:granularTwoPhaseFoam>:$ENV{PATH}"
+    "PATH=$<TARGET_FILE_DIR:granularTwoPhaseFoam>:$<TARGET_FILE_DIR:collapse>:$ENV{PATH}"
     "LD_LIBRARY_PATH=$<TARGET_FILE_DIR:granularCollapseFunctionObjects>")
 add_test(NAME openfoam.solver.settlingVelocity
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/settling_test.sh
         ${CMAKE_CURRENT_SOURCE_DIR}/cases/settling ${GC_TEST_CASES}/solver)
 add_test(NAME openfoam.solver.looseCollapseSmoke
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/collapse_smoke_test.sh
-        ${PROJECT_SOURCE_DIR}/cases/case2-loose ${GC_TEST_CASES}/solver)
+        ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_TEST_CASES}/solver)
 set_tests_properties(openfoam.solver.settlingVelocity openfoam.solver.looseCollapseSmoke
     PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
 add_test(NAME openfoam.solver.parallelMatchesSerial
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel_test.sh
-        ${PROJECT_SOURCE_DIR}/cases/case2-loose ${GC_TEST_CASES}/solver)
+        ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_TEST_CASES}/solver)
 set_tests_properties(openfoam.solver.parallelMatchesSerial PROPERTIES
     ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)
 add_test(NAME openfoam.solver.denseDilatancySmoke
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dense_smoke_test.sh
-        ${PROJECT_SOURCE_DIR}/cases/case3-dense ${GC_TEST_CASES}/solver)
+        ${PROJECT_SOURCE_DIR}/cases/case3-dense.ini ${GC_TEST_CASES}/solver)
 set_tests_properties(openfoam.solver.denseDilatancySmoke PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
+add_test(NAME openfoam.generate.dictionariesParse
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/generated_case_test.sh ${PROJECT_SOURCE_DIR}/cases ${GC_TEST_CASES})
+set_tests_properties(openfoam.generate.dictionariesParse PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")

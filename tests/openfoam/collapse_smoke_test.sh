@@ -5,13 +5,11 @@
 # the bed under it (Figs. 4, 7), and it starts to collapse (H falls, L grows
 # from their initial 4.8 cm and 6 cm). Then the same case started at
 # c = 0.59 > c_c must stop as diverged with a message and a non-zero status.
-# Usage: collapse_smoke_test.sh <case2-loose case> <work dir>
+# Usage: collapse_smoke_test.sh <case2-loose spec> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 case_dir=$2/loose5mm
-copy_case "$1" "$case_dir"
-sed -i 's/(150 50 1)/(60 20 1)/' "$case_dir/system/blockMeshDict"
-sed -i 's/^endTime .*/endTime         0.1;/; s/^writeInterval .*/writeInterval   0.1;/' "$case_dir/system/controlDict"
+generate_case "$1" "$case_dir" --set cell_size=0.005 --set time.end=0.1 --set write_interval=0.1
 copy_case "$case_dir" "$case_dir.run"
 mesh_case "$case_dir.run"
 run_solver "$case_dir.run"

@@ -3,13 +3,11 @@
 # 0.1 s: the column dilates (c_max falls, Fig. 8b), the pore pressure
 # inside it turns strongly negative (Fig. 12), it stays put (H, L near their
 # initial values), and solid mass is conserved.
-# Usage: dense_smoke_test.sh <case3-dense case> <work dir>
+# Usage: dense_smoke_test.sh <case3-dense spec> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 case_dir=$2/dense5mm
-copy_case "$1" "$case_dir"
-sed -i 's/(150 50 1)/(60 20 1)/' "$case_dir/system/blockMeshDict"
-sed -i 's/^endTime .*/endTime         0.1;/; s/^writeInterval .*/writeInterval   0.1;/' "$case_dir/system/controlDict"
+generate_case "$1" "$case_dir" --set cell_size=0.005 --set time.end=0.1 --set write_interval=0.1
 mesh_case "$case_dir"
 run_solver "$case_dir"
 

@@ -5,6 +5,14 @@ copy_case() {
     rm -rf "$2" && mkdir -p "$(dirname "$2")" && cp -r "$1" "$2"
 }
 
+# generate_case <spec> <case dir> [collapse generate options]: a fresh case from a spec
+generate_case() {
+    local spec=$1 dir=$2
+    shift 2
+    rm -rf "$dir" && mkdir -p "$(dirname "$dir")"
+    collapse generate "$spec" --out "$dir" "$@" > /dev/null
+}
+
 # mesh_case <case>: blockMesh, and setFields when the case has a setFieldsDict
 mesh_case() {
     (cd "$1" && blockMesh > log.blockMesh 2>&1) || { cat "$1/log.blockMesh"; return 1; }

@@ -2,13 +2,11 @@
 # Case 2 on a coarse 5 mm grid to 0.2 s, serially and decomposed on 2 MPI
 # ranks: H and L of both contours within 1 % of each other (issue 3 asks this
 # of the 2 mm run; the coarse grid keeps it inside CI's time).
-# Usage: parallel_test.sh <case2-loose case> <work dir>
+# Usage: parallel_test.sh <case2-loose spec> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 base=$2/parallel
-copy_case "$1" "$base.serial"
-sed -i 's/(150 50 1)/(60 20 1)/' "$base.serial/system/blockMeshDict"
-sed -i 's/^endTime .*/endTime         0.2;/; s/^writeInterval .*/writeInterval   0.2;/' "$base.serial/system/controlDict"
+generate_case "$1" "$base.serial" --set cell_size=0.005 --set time.end=0.2 --set write_interval=0.2
 copy_case "$base.serial" "$base.ranks2"
 cat > "$base.ranks2/system/decomposeParDict" <<'DICT'
 FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }

@@ -1,6 +1,7 @@
 #include "cli/Commands.hpp"
 
 #include "commands/closures/ClosuresCommands.hpp"
+#include "commands/generate/Generate.hpp"
 
 namespace gc::cli {
 
@@ -10,6 +11,7 @@ const std::vector<Command>& topLevelCommands() {
          [](const Args& args, Context& ctx) {
              return dispatch(closuresCommands(), "collapse closures", args, ctx);
          }},
+        {"generate", "write an OpenFOAM case directory from a case spec", generate},
     };
     return table;
 }

@@ -6,12 +6,13 @@
 
 namespace gc::cli {
 
-std::optional<po::variables_map> parseOptions(po::options_description desc, const Args& args,
-                                              const std::string& usage, Context& ctx) {
+std::optional<po::variables_map> parseOptions(
+    po::options_description desc, const Args& args, const std::string& usage, Context& ctx,
+    const po::positional_options_description& positional) {
     desc.add_options()("help,h", "show this help");
     po::variables_map vm;
     try {
-        po::store(po::command_line_parser(args).options(desc).run(), vm);
+        po::store(po::command_line_parser(args).options(desc).positional(positional).run(), vm);
         if (vm.count("help")) {
             fmt::print(ctx.out, "usage: {}\n\n{}", usage, fmt::streamed(desc));
             return std::nullopt;

@@ -15,8 +15,9 @@ namespace po = boost::program_options;
 
 // Parses args against desc (to which --help is added). Returns nullopt when
 // --help was asked for and printed. `usage` is the command's usage line.
-std::optional<po::variables_map> parseOptions(po::options_description desc, const Args& args,
-                                              const std::string& usage, Context& ctx);
+std::optional<po::variables_map> parseOptions(
+    po::options_description desc, const Args& args, const std::string& usage, Context& ctx,
+    const po::positional_options_description& positional = {});
 
 // Throws InputError "<option> = <value> is out of range: allowed <allowed>"
 // unless ok.

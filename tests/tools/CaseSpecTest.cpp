@@ -1,0 +1,128 @@
+// Case specs: parsing, overrides, validation messages; case generation:
+// determinism, the refusal to overwrite another spec's case.
+#include "core/CaseSpec.hpp"
+#include "core/CaseWriter.hpp"
+#include "core/Errors.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kCases = fs::path(GC_SOURCE_DIR) / "cases";
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::path(::testing::TempDir()) / ("gc-spec-" + name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+fs::path writeSpec(const std::string& name, const std::string& text) {
+    const fs::path p = scratch(name) / "spec.ini";
+    std::ofstream(p) << text;
+    return p;
+}
+
+std::string errorOf(const fs::path& spec, const std::vector<std::string>& overrides = {}) {
+    try {
+        gc::readCaseSpec(spec, overrides);
+    } catch (const gc::InputError& e) {
+        return e.what();
+    }
+    return "(accepted)";
+}
+
+}  // namespace
+
+TEST(CaseSpec, TheThreeTable2CasesParse) {
+    const auto loose = gc::readCaseSpec(kCases / "case2-loose.ini", {});
+    EXPECT_DOUBLE_EQ(loose.geometry.ci, 0.553);
+    EXPECT_DOUBLE_EQ(loose.material.rhoF, 1010);
+    EXPECT_EQ(loose.cellsX(), 150);
+    EXPECT_EQ(loose.cellsY(), 50);
+    EXPECT_EQ(loose.responseTimeModel, gc::closures::ResponseTimeModel::LeeHuangPiecewise);
+    EXPECT_EQ(loose.bedProbes.size(), 5u);
+    const auto dense = gc::readCaseSpec(kCases / "case3-dense.ini", {});
+    EXPECT_DOUBLE_EQ(dense.geometry.ci, 0.58);
+    EXPECT_DOUBLE_EQ(dense.geometry.columnHeight, 0.042);
+    const auto dry = gc::readCaseSpec(kCases / "case1-dry.ini", {});
+    EXPECT_DOUBLE_EQ(dry.material.rhoF, 1);
+    EXPECT_DOUBLE_EQ(dry.material.nuF, 1e-5);
+}
+
+TEST(CaseSpec, OverridesByBareOrFullKey) {
+    const auto s = gc::readCaseSpec(kCases / "case2-loose.ini",
+                                    {"b=3", "model.K=1e9", "tau_p.model=rz", "cell_size=0.005"});
+    EXPECT_DOUBLE_EQ(s.model.b, 3);
+    EXPECT_DOUBLE_EQ(s.model.K, 1e9);
+    EXPECT_EQ(s.responseTimeModel, gc::closures::ResponseTimeModel::RichardsonZaki);
+    EXPECT_EQ(s.cellsX(), 60);
+}
+
+TEST(CaseSpec, UnknownKeyNamesFileKeyAndNearestValidOne) {
+    const auto spec = writeSpec("unknown", "[model]\nbb = 2\n");
+    const std::string e = errorOf(spec);
+    EXPECT_NE(e.find("spec.ini: unknown key 'model.bb' (did you mean 'model.b'?)"), std::string::npos)
+        << e;
+    EXPECT_NE(errorOf(kCases / "case2-loose.ini", {"nuMaxx=2"}).find("--set: unknown key 'nuMaxx'"),
+              std::string::npos);
+}
+
+TEST(CaseSpec, OutOfRangeValuesNameKeyAndRange) {
+    const fs::path loose = kCases / "case2-loose.ini";
+    EXPECT_NE(errorOf(loose, {"c_i=0.59"}).find("geometry.c_i = 0.59 is out of range: allowed 0 < c_i < c_c (0.585)"),
+              std::string::npos)
+        << errorOf(loose, {"c_i=0.59"});
+    EXPECT_NE(errorOf(loose, {"c_o=0.6"}).find("parameter 'c_o' = 0.6 is out of range"),
+              std::string::npos);
+    EXPECT_NE(errorOf(loose, {"cell_size=0.007"}).find("mesh.cell_size = 0.007 is out of range"),
+              std::string::npos);
+    EXPECT_NE(errorOf(loose, {"column_height=0.2"}).find("geometry.column_height"), std::string::npos);
+    EXPECT_NE(errorOf(loose, {"b=abc"}).find("model.b = 'abc' is not a number"), std::string::npos);
+    EXPECT_NE(errorOf(loose, {"tau_p.model=stokes"}).find("valid models are rz, engelund, new, c1"),
+              std::string::npos);
+    EXPECT_NE(errorOf(loose, {"bed=0.5"}).find("probes.bed = 0.5 is out of range"), std::string::npos);
+    EXPECT_NE(errorOf(loose, {"b"}).find("--set b: expected key=value"), std::string::npos);
+}
+
+TEST(CaseWriter, SameSpecSameBytesAndANoOpSecondTime) {
+    const auto spec = gc::readCaseSpec(kCases / "case2-loose.ini", {});
+    EXPECT_EQ(gc::caseFiles(spec), gc::caseFiles(gc::readCaseSpec(kCases / "case2-loose.ini", {})));
+    const fs::path dir = scratch("write") / "case";
+    EXPECT_EQ(gc::writeCase(spec, dir), gc::WriteOutcome::Written);
+    EXPECT_TRUE(fs::exists(dir / "system/controlDict"));
+    EXPECT_TRUE(fs::exists(dir / "0/Us"));
+    EXPECT_FALSE(fs::exists(dir.string() + ".tmp"));
+    EXPECT_EQ(gc::writeCase(spec, dir), gc::WriteOutcome::Unchanged);
+}
+
+TEST(CaseWriter, RefusesACaseMadeFromOtherParameters) {
+    const fs::path dir = scratch("other") / "case";
+    gc::writeCase(gc::readCaseSpec(kCases / "case2-loose.ini", {}), dir);
+    try {
+        gc::writeCase(gc::readCaseSpec(kCases / "case2-loose.ini", {"K=1e9"}), dir);
+        FAIL() << "overwrote a case of another spec";
+    } catch (const gc::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("generated from other parameters: 'model.K = 100000000'"),
+                  std::string::npos)
+            << e.what();
+    }
+    const fs::path plain = scratch("plain");
+    EXPECT_THROW(gc::writeCase(gc::readCaseSpec(kCases / "case2-loose.ini", {}), plain), gc::InputError);
+}
+
+TEST(CaseWriter, DictionariesCarryTheSpecValues) {
+    const auto spec = gc::readCaseSpec(kCases / "case3-dense.ini", {"tau_p.model=engelund", "a_E=2500"});
+    const auto files = gc::caseFiles(spec);
+    EXPECT_NE(files.at("constant/granularProperties").find("type    Engelund;"), std::string::npos);
+    EXPECT_NE(files.at("constant/granularProperties").find("a_E 2500;"), std::string::npos);
+    EXPECT_NE(files.at("system/setFieldsDict").find("box (0 0 -1) (0.06 0.042 1);"), std::string::npos);
+    EXPECT_NE(files.at("system/setFieldsDict").find("volScalarFieldValue c 0.58 )"), std::string::npos);
+    EXPECT_NE(files.at("system/blockMeshDict").find("(150 50 1)"), std::string::npos);
+    EXPECT_NE(files.at("system/controlDict").find("endTime         12;"), std::string::npos);
+}

@@ -1,0 +1,60 @@
+// A case spec: everything that defines one run of the collapse (Table 2
+// material, Table 1 model, tau_p model, tank and column, grid, time
+// control, regularisation, probes), read from an INI file with overrides,
+// validated before anything is written.
+#pragma once
+
+#include "closures/Parameters.hpp"
+#include "closures/ResponseTime.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace gc {
+
+struct CaseSpec {
+    std::string name = "case";
+    closures::Material material;
+    closures::ModelParameters model;
+    closures::ResponseTimeModel responseTimeModel = closures::ResponseTimeModel::LeeHuangPiecewise;
+    struct Geometry {
+        double tankLength = 0.30;
+        double tankHeight = 0.10;
+        double columnWidth = 0.06;
+        double columnHeight = 0.048;
+        double ci = 0.553;
+    } geometry;
+    double cellSize = 0.002;
+    struct Time {
+        double end = 1.32;
+        double writeInterval = 0.22;
+        double diagnosticsInterval = 0.01;
+        double maxCo = 0.1;
+        double maxCoDense = 0.1;
+        double maxDeltaT = 1e-3;
+        double minDeltaT = 1e-8;
+        double outerCorrectors = 3;
+    } time;
+    struct Regularisation {
+        double DSmall = 1e-6;
+        double nuMax = 1.0;
+        double cGap = 1e-3;
+        double cResidual = 1e-6;
+    } regularisation;
+    std::vector<double> bedProbes{0.02, 0.05, 0.075, 0.1, 0.15};
+
+    int cellsX() const;
+    int cellsY() const;
+};
+
+// Reads `path`, applies `overrides` ("key=value" or "section.key=value"),
+// validates. Throws InputError naming the file, the key and the allowed
+// values or range.
+CaseSpec readCaseSpec(const std::filesystem::path& path, const std::vector<std::string>& overrides);
+
+// Every key with its resolved value, one "section.key = value" per line in a
+// fixed order: the record of what a case directory was generated from.
+std::string canonicalText(const CaseSpec& spec);
+
+}  // namespace gc

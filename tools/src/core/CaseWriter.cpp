@@ -1,0 +1,206 @@
+#include "core/CaseWriter.hpp"
+
+#include "core/Errors.hpp"
+#include "core/Table.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace gc {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kSpecRecord = "case-spec.ini";
+
+std::string header(const CaseSpec& s, const char* cls, const char* object) {
+    return fmt::format(
+        "/*--------------------------------*- C++ -*----------------------------------*\\\n"
+        "  granular-collapse case '{}', written by `collapse generate`\n"
+        "\\*---------------------------------------------------------------------------*/\n"
+        "FoamFile\n{{\n    version     2.0;\n    format      ascii;\n    class       {};\n"
+        "    object      {};\n}}\n\n",
+        s.name, cls, object);
+}
+
+std::string controlDict(const CaseSpec& s) {
+    const auto& t = s.time;
+    return header(s, "dictionary", "controlDict") + fmt::format(
+        "application     granularTwoPhaseFoam;\nstartFrom       latestTime;\nstartTime       0;\n"
+        "stopAt          endTime;\nendTime         {:.10g};\ndeltaT          {:.10g};\n"
+        "writeControl    adjustableRunTime;\nwriteInterval   {:.10g};\npurgeWrite      0;\n"
+        "writeFormat     ascii;\nwritePrecision  8;\ntimeFormat      general;\ntimePrecision   6;\n"
+        "runTimeModifiable yes;\n\nadjustTimeStep  yes;\nmaxCo           {:.10g};\n"
+        "maxCoDense      {:.10g};\nmaxDeltaT       {:.10g};\nminDeltaT       {:.10g};\n\n"
+        "functions\n{{\n    collapse\n    {{\n        type            collapseDiagnostics;\n"
+        "        libs            (\"libgranularCollapseFunctionObjects.so\");\n"
+        "        writeControl    adjustableRunTime;\n        writeInterval   {:.10g};\n"
+        "        c               c;\n        p               p;\n        rhoF            {:.10g};\n"
+        "        rhoS            {:.10g};\n        levels          (0.5 0.1);\n"
+        "        bedProbes       ({:.10g});\n    }}\n}}\n",
+        t.end, std::min(1e-5, t.maxDeltaT), t.writeInterval, t.maxCo, t.maxCoDense, t.maxDeltaT,
+        t.minDeltaT, t.diagnosticsInterval, s.material.rhoF, s.material.rhoS,
+        fmt::join(s.bedProbes, " "));
+}
+
+std::string blockMeshDict(const CaseSpec& s) {
+    const double L = s.geometry.tankLength, H = s.geometry.tankHeight, D = s.cellSize;
+    return header(s, "dictionary", "blockMeshDict") + fmt::format(
+        "// Tank {0:g} m x {1:g} m (2-D), cells of {2:g} m; the column is set by setFields.\n"
+        "vertices\n(\n    (0 0 0) ({0:.10g} 0 0) ({0:.10g} {1:.10g} 0) (0 {1:.10g} 0)\n"
+        "    (0 0 {2:.10g}) ({0:.10g} 0 {2:.10g}) ({0:.10g} {1:.10g} {2:.10g}) (0 {1:.10g} {2:.10g})\n);\n\n"
+        "blocks ( hex (0 1 2 3 4 5 6 7) ({3} {4} 1) simpleGrading (1 1 1) );\n\n"
+        "boundary\n(\n    bottom {{ type wall; faces ( (0 1 5 4) ); }}\n"
+        "    leftWall {{ type wall; faces ( (0 4 7 3) ); }}\n"
+        "    rightWall {{ type wall; faces ( (1 2 6 5) ); }}\n"
+        "    top {{ type wall; faces ( (3 7 6 2) ); }}\n"
+        "    frontAndBack {{ type empty; faces ( (0 3 2 1) (4 5 6 7) ); }}\n);\n",
+        L, H, D, s.cellsX(), s.cellsY());
+}
+
+std::string setFieldsDict(const CaseSpec& s) {
+    return header(s, "dictionary", "setFieldsDict") + fmt::format(
+        "defaultFieldValues ( volScalarFieldValue c 0 );\nregions\n(\n    boxToCell\n    {{\n"
+        "        box (0 0 -1) ({:.10g} {:.10g} 1);\n"
+        "        fieldValues ( volScalarFieldValue c {:.10g} );\n    }}\n);\n",
+        s.geometry.columnWidth, s.geometry.columnHeight, s.geometry.ci);
+}
+
+std::string fvSchemes(const CaseSpec& s) {
+    return header(s, "dictionary", "fvSchemes") +
+           "ddtSchemes      { default Euler; }\ngradSchemes     { default Gauss linear; }\n"
+           "divSchemes\n{\n    default         none;\n    div(phisNonElastic,c) Gauss upwind;\n"
+           "    div(phis,Us)    Gauss upwind;\n    div(phif,Uf)    Gauss upwind;\n"
+           "    div((muS*dev2(T(grad(Us))))) Gauss linear;\n"
+           "    div((muF*dev2(T(grad(Uf))))) Gauss linear;\n}\n"
+           "laplacianSchemes { default Gauss linear corrected; }\n"
+           "interpolationSchemes { default linear; }\nsnGradSchemes   { default corrected; }\n";
+}
+
+std::string fvSolution(const CaseSpec& s) {
+    return header(s, "dictionary", "fvSolution") + fmt::format(
+        "solvers\n{{\n"
+        "    \"c(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
+        "    p_rgh {{ solver PCG; preconditioner DIC; tolerance 1e-8; relTol 0.01; }}\n"
+        "    p_rghFinal {{ $p_rgh; relTol 0; }}\n"
+        "    \"(Us|Uf)(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-9; relTol 0; }}\n"
+        "}}\n\nPIMPLE\n{{\n    nOuterCorrectors    {};\n    nCorrectors         1;\n"
+        "    nNonOrthogonalCorrectors 0;\n    momentumPredictor   yes;\n"
+        "    p_rghRefPoint       ({:.10g} {:.10g} {:.10g});\n    p_rghRefValue       0;\n}}\n",
+        static_cast<int>(s.time.outerCorrectors), s.geometry.tankLength - 0.5 * s.cellSize,
+        s.geometry.tankHeight - 0.5 * s.cellSize, 0.5 * s.cellSize);
+}
+
+std::string gravity(const CaseSpec& s) {
+    return header(s, "uniformDimensionedVectorField", "g") +
+           fmt::format("dimensions      [0 1 -2 0 0 0 0];\nvalue           (0 {:.10g} 0);\n",
+                       -s.material.g);
+}
+
+std::string granularProperties(const CaseSpec& s) {
+    const auto& m = s.model;
+    const auto& r = s.regularisation;
+    const std::string type = [&] {
+        switch (s.responseTimeModel) {
+            case closures::ResponseTimeModel::RichardsonZaki: return "RichardsonZaki";
+            case closures::ResponseTimeModel::Engelund: return "Engelund";
+            case closures::ResponseTimeModel::LeeHuang: return "LeeHuang";
+            case closures::ResponseTimeModel::LeeHuangPiecewise: return "LeeHuangPiecewise";
+        }
+        throw std::logic_error("unnamed ResponseTimeModel");
+    }();
+    return header(s, "dictionary", "granularProperties") + fmt::format(
+        "rho_f   {:.10g};\nnu_f    {:.10g};\nrho_s   {:.10g};\nd       {:.10g};\n\n"
+        "a {:.10g}; b {:.10g}; I_o {:.10g}; eta_1 {:.10g}; eta_2 {:.10g};\n"
+        "c_o {:.10g}; c_c {:.10g}; c_rcp {:.10g}; K {:.10g}; chi {:.10g}; C_e3 {:.10g}; sigma_c {:.10g};\n\n"
+        "particleResponseTime\n{{\n    type    {};\n"
+        "    {}Coeffs {{ n {:.10g}; a_E {:.10g}; b_E {:.10g}; c_m {:.10g}; }}\n}}\n\n"
+        "DSmall      {:.10g};\nnuMax       {:.10g};\ncGap        {:.10g};\ncResidual   {:.10g};\n",
+        s.material.rhoF, s.material.nuF, s.material.rhoS, s.material.d, m.a, m.b, m.I0, m.eta1,
+        m.eta2, m.c0, m.cc, m.crcp, m.K, m.chi, m.Ce3, m.sigmaC, type, type, m.tauP.n, m.tauP.aE,
+        m.tauP.bE, m.tauP.cm, r.DSmall, r.nuMax, r.cGap, r.cResidual);
+}
+
+std::string field(const CaseSpec& s, const char* cls, const char* name, const char* dims,
+                  const char* value, const std::string& patches) {
+    return header(s, cls, name) + fmt::format(
+        "dimensions      {};\ninternalField   uniform {};\nboundaryField\n{{\n{}"
+        "    frontAndBack {{ type empty; }}\n}}\n",
+        dims, value, patches);
+}
+
+}  // namespace
+
+std::map<std::string, std::string> caseFiles(const CaseSpec& s) {
+    const char* scalarPatches = "    \".*\" { type zeroGradient; }\n";
+    return {
+        {"system/controlDict", controlDict(s)},
+        {"system/blockMeshDict", blockMeshDict(s)},
+        {"system/setFieldsDict", setFieldsDict(s)},
+        {"system/fvSchemes", fvSchemes(s)},
+        {"system/fvSolution", fvSolution(s)},
+        {"constant/g", gravity(s)},
+        {"constant/granularProperties", granularProperties(s)},
+        {"0/c", field(s, "volScalarField", "c", "[0 0 0 0 0 0 0]", "0", scalarPatches)},
+        {"0/p_rgh", field(s, "volScalarField", "p_rgh", "[1 -1 -2 0 0 0 0]", "0", scalarPatches)},
+        // Sect. 2.4: solid no-slip at the bed, slip on the side walls; fluid
+        // no-slip (laminar) on bed and walls; rigid lid, slip.
+        {"0/Us", field(s, "volVectorField", "Us", "[0 1 -1 0 0 0 0]", "(0 0 0)",
+                       "    bottom { type noSlip; }\n"
+                       "    \"(leftWall|rightWall|top)\" { type slip; }\n")},
+        {"0/Uf", field(s, "volVectorField", "Uf", "[0 1 -1 0 0 0 0]", "(0 0 0)",
+                       "    \"(bottom|leftWall|rightWall)\" { type noSlip; }\n"
+                       "    top { type slip; }\n")},
+        {kSpecRecord, canonicalText(s)},
+    };
+}
+
+namespace {
+
+std::string readText(const fs::path& p) {
+    std::ifstream is(p);
+    std::ostringstream ss;
+    ss << is.rdbuf();
+    return ss.str();
+}
+
+std::string firstDifference(const std::string& a, const std::string& b) {
+    std::istringstream la(a), lb(b);
+    for (std::string x, y; std::getline(la, x);) {
+        if (!std::getline(lb, y) || x != y) return fmt::format("'{}' (now '{}')", y, x);
+    }
+    return "?";
+}
+
+}  // namespace
+
+WriteOutcome writeCase(const CaseSpec& spec, const fs::path& dir) {
+    const auto files = caseFiles(spec);
+    const fs::path record = dir / kSpecRecord;
+    if (fs::exists(dir)) {
+        if (!fs::exists(record)) {
+            throw InputError(fmt::format(
+                "{} exists and is not a generated case (no {}): choose another --out", dir.string(),
+                kSpecRecord));
+        }
+        const std::string previous = readText(record);
+        if (previous == files.at(kSpecRecord)) return WriteOutcome::Unchanged;
+        throw InputError(fmt::format(
+            "{} was generated from other parameters: {} differs; remove it or choose another --out",
+            dir.string(), firstDifference(files.at(kSpecRecord), previous)));
+    }
+    const fs::path staging = dir.string() + ".tmp";
+    fs::remove_all(staging);
+    for (const auto& [relative, text] : files) {
+        fs::create_directories((staging / relative).parent_path());
+        writeFileAtomically(staging / relative, text);
+    }
+    fs::rename(staging, dir);  // the case appears whole or not at all
+    return WriteOutcome::Written;
+}
+
+}  // namespace gc

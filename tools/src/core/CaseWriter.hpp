@@ -1,0 +1,25 @@
+// Writes the OpenFOAM case directory of a spec: blockMesh, setFields, the
+// granularTwoPhaseFoam dictionaries and initial fields. Deterministic: the
+// same spec gives the same bytes. The directory records the resolved spec
+// in case-spec.ini; generating into a directory made from another spec is
+// refused, the same spec again is a no-op.
+#pragma once
+
+#include "core/CaseSpec.hpp"
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace gc {
+
+// Relative path -> content, for every file of the case.
+std::map<std::string, std::string> caseFiles(const CaseSpec& spec);
+
+enum class WriteOutcome { Written, Unchanged };
+
+// Throws InputError when `dir` exists but holds another spec (naming the
+// first key that differs) or is not a generated case.
+WriteOutcome writeCase(const CaseSpec& spec, const std::filesystem::path& dir);
+
+}  // namespace gc
