@@ -49,7 +49,7 @@ Foam::functionObjects::collapseDiagnostics::dynamicPressure() const
 }
 
 
-Foam::List<Foam::Pair<Foam::scalar>>
+std::vector<gc::diagnostics::ContourMetrics>
 Foam::functionObjects::collapseDiagnostics::contours
 (
     const volScalarField& c
@@ -64,7 +64,7 @@ Foam::functionObjects::collapseDiagnostics::contours
     }
     Pstream::gatherList(samples);
 
-    List<Pair<scalar>> result(levels_.size(), Pair<scalar>(0, 0));
+    std::vector<gc::diagnostics::ContourMetrics> result;
     if (!Pstream::master())
     {
         return result;
@@ -78,12 +78,28 @@ Foam::functionObjects::collapseDiagnostics::contours
         }
     }
     const scalar yTop = mesh_.bounds().max().y();
-    forAll(levels_, i)
+    for (const scalar level : levels_)
     {
-        const auto m = gc::diagnostics::contourMetrics(cells, levels_[i], yTop);
-        result[i] = Pair<scalar>(m.height, m.runout);
+        result.push_back(gc::diagnostics::contourMetrics(cells, level, yTop));
     }
     return result;
+}
+
+
+void Foam::functionObjects::collapseDiagnostics::writeProfiles
+(
+    const std::vector<gc::diagnostics::ContourMetrics>& metrics
+)
+{
+    forAll(profileFiles_, i)
+    {
+        OFstream& os = profileFiles_[i];
+        for (const auto& p : metrics[i].profile)
+        {
+            os  << time_.timeName() << tab << p.x << tab << p.h << nl;
+        }
+        os.flush();
+    }
 }
 
 
@@ -157,6 +173,19 @@ Foam::functionObjects::collapseDiagnostics::collapseDiagnostics
     if (Pstream::master())
     {
         writeFileHeader(file());
+        profileFiles_.setSize(levels_.size());
+        forAll(levels_, i)
+        {
+            profileFiles_.set
+            (
+                i,
+                new OFstream(baseTimeDir()/("profile_c" + Foam::name(levels_[i]) + ".dat"))
+            );
+            profileFiles_[i]
+                << "# Contour c = " << levels_[i]
+                << ": height h [m] of each cell column at x [m]" << nl
+                << "# time\tx\th" << nl;
+        }
     }
 }
 
@@ -190,7 +219,7 @@ bool Foam::functionObjects::collapseDiagnostics::write()
     const volScalarField& c = lookupObject<volScalarField>(cName_);
     const tmp<volScalarField> tpd = dynamicPressure();
 
-    const List<Pair<scalar>> hl = contours(c);
+    const std::vector<gc::diagnostics::ContourMetrics> metrics = contours(c);
     const scalar cMax = gMax(c.primitiveField());
     const scalar pdMax = gMax(tpd().primitiveField());
     const scalar pdMin = gMin(tpd().primitiveField());
@@ -201,9 +230,9 @@ bool Foam::functionObjects::collapseDiagnostics::write()
     {
         OFstream& os = file();
         writeCurrentTime(os);
-        for (const Pair<scalar>& p : hl)
+        for (const auto& m : metrics)
         {
-            os  << tab << p.first() << tab << p.second();
+            os  << tab << m.height << tab << m.runout;
         }
         os  << tab << cMax << tab << pdMax << tab << pdMin;
         for (const scalar v : probes)
@@ -211,6 +240,7 @@ bool Foam::functionObjects::collapseDiagnostics::write()
             os  << tab << v;
         }
         os  << tab << mass << endl;
+        writeProfiles(metrics);
     }
     return true;
 }

@@ -38,8 +38,9 @@ Usage
         }
     }
     \endverbatim
-    Output: postProcessing/<name>/<startTime>/collapseDiagnostics.dat;
-    g comes from constant/g.
+    Output: postProcessing/<name>/<startTime>/collapseDiagnostics.dat, and
+    profile_c<level>.dat with the contour height h(x) of every column at
+    every write (rows: time x h); g comes from constant/g.
 
 SourceFiles
     collapseDiagnostics.C
@@ -53,6 +54,11 @@ SourceFiles
 #include "writeFile.H"
 #include "volFieldsFwd.H"
 #include "dimensionedVector.H"
+#include "OFstream.H"
+#include "PtrList.H"
+#include "diagnostics/ContourMetrics.hpp"
+
+#include <vector>
 
 namespace Foam
 {
@@ -83,6 +89,9 @@ class collapseDiagnostics
         //- Cell of each bed probe on this processor (-1 elsewhere)
         labelList probeCells_;
 
+        //- One file of profiles h(x) per level (master only)
+        PtrList<OFstream> profileFiles_;
+
 
     // Private Member Functions
 
@@ -92,8 +101,17 @@ class collapseDiagnostics
         //- Dynamic pore pressure p - rho_f g.x
         tmp<volScalarField> dynamicPressure() const;
 
-        //- H and L of every level (master only; others get zeros)
-        List<Pair<scalar>> contours(const volScalarField& c) const;
+        //- H, L and h(x) of every level (on the master; empty elsewhere)
+        std::vector<gc::diagnostics::ContourMetrics> contours
+        (
+            const volScalarField& c
+        ) const;
+
+        //- Appends the profiles h(x) of this write (master only)
+        void writeProfiles
+        (
+            const std::vector<gc::diagnostics::ContourMetrics>& metrics
+        );
 
         //- p_d at the probes, from whichever processor holds each one
         scalarList probeValues(const volScalarField& pd) const;
