@@ -10,17 +10,23 @@ add_library(gc_pipeline STATIC
     src/commands/closures/Table.cpp
     src/commands/closures/Taup.cpp
     src/commands/generate/Generate.cpp
+    src/commands/validate/Validate.cpp
     src/core/CaseSpec.cpp
     src/core/CaseWriter.cpp
     src/core/ClosureSeries.cpp
     src/core/Comparison.cpp
     src/core/Gnuplot.cpp
     src/core/IniFile.cpp
+    src/core/PaperValues.cpp
     src/core/Process.cpp
     src/core/ReferenceData.cpp
+    src/core/RunResults.cpp
     src/core/Suggest.cpp
-    src/core/Table.cpp)
+    src/core/Table.cpp
+    src/core/Validation.cpp)
 target_include_directories(gc_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(gc_pipeline PRIVATE
+    GC_REFERENCE_DATA_DEFAULT="${PROJECT_SOURCE_DIR}/reference-data")
 target_link_libraries(gc_pipeline
     PUBLIC gc_closures gc_diagnostics fmt::fmt Boost::program_options
     PRIVATE gc_warnings)

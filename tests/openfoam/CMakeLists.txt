@@ -61,3 +61,7 @@ set_tests_properties(openfoam.solver.denseDilatancySmoke PROPERTIES ENVIRONMENT 
 add_test(NAME openfoam.generate.dictionariesParse
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/generated_case_test.sh ${PROJECT_SOURCE_DIR}/cases ${GC_TEST_CASES})
 set_tests_properties(openfoam.generate.dictionariesParse PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
+add_test(NAME openfoam.regression.looseRunout
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression_test.sh
+        ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_REFERENCE_DATA_DIR} ${GC_TEST_CASES})
+set_tests_properties(openfoam.regression.looseRunout PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")

@@ -1,0 +1,115 @@
+// Reading a run's output back and the checks of `collapse validate`, on a
+// synthetic run whose numbers are known.
+#include "cli/Command.hpp"
+#include "core/Errors.hpp"
+#include "core/RunResults.hpp"
+#include "core/Validation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kReference = fs::path(GC_SOURCE_DIR) / "reference-data";
+
+const char* kHeader =
+    "# Granular collapse diagnostics (SI units)\n"
+    "# Time        \tH(c=0.5)      \tL(c=0.5)      \tH(c=0.1)      \tL(c=0.1)      \tc_max\tsolid_mass\n";
+
+// A run whose L(c=0.5) at 0.66 s is 0.1 m (paper: 0.111) and H 0.033 (paper: 0.033).
+fs::path syntheticRun(const std::string& name) {
+    const fs::path dir = fs::path(::testing::TempDir()) / ("gc-run-" + name);
+    fs::remove_all(dir);
+    const fs::path out = dir / "postProcessing/collapse/0";
+    fs::create_directories(out);
+    std::ofstream(out / "collapseDiagnostics.dat")
+        << kHeader << "0.01\t0.048\t0.06\t0.05\t0.062\t0.553\t1\n"
+        << "0.66\t0.033\t0.10\t0.04\t0.16\t0.554\t1\n";
+    std::ofstream(out / "profile_c0.5.dat") << "# c = 0.5\n0.66\t0.0\t0.03\n0.66\t0.1\t0.01\n";
+    return dir;
+}
+
+}  // namespace
+
+TEST(RunResults, ReadsSeriesAndProfiles) {
+    const auto r = gc::readRunResults(syntheticRun("read"));
+    const auto L = r.series("L(c=0.5)");
+    ASSERT_EQ(L.size(), 2u);
+    EXPECT_DOUBLE_EQ(L[1].x, 0.66);
+    EXPECT_DOUBLE_EQ(L[1].y, 0.10);
+    ASSERT_NE(r.profileNear("0.5", 0.661, 0.005), nullptr);
+    EXPECT_EQ(r.profileNear("0.5", 0.7, 0.005), nullptr);
+    EXPECT_THROW(r.series("L(c=0.3)"), gc::InputError);
+}
+
+TEST(RunResults, AResumedRunReadsAsOne) {
+    const fs::path run = syntheticRun("resumed");
+    const fs::path later = run / "postProcessing/collapse/0.5";
+    fs::create_directories(later);
+    std::ofstream(later / "collapseDiagnostics.dat")
+        << kHeader << "0.66\t0.032\t0.105\t0.04\t0.16\t0.554\t1\n";
+    const auto L = gc::readRunResults(run).series("L(c=0.5)");
+    ASSERT_EQ(L.size(), 2u);
+    EXPECT_DOUBLE_EQ(L[1].y, 0.105);
+}
+
+TEST(RunResults, NoOutputIsAnInputError) {
+    EXPECT_THROW(gc::readRunResults(fs::path(::testing::TempDir()) / "gc-no-run"), gc::InputError);
+}
+
+TEST(Validation, PaperChecksAndNormsOnKnownNumbers) {
+    const auto run = gc::readRunResults(syntheticRun("checks"));
+    const auto paper = gc::loadPaperValues(kReference / "lee-huang-paper.csv");
+    gc::MeasuredSeries profile{"loose.profile.0.66", gc::MeasuredSeries::Kind::Profile, "loose",
+                               0.66, false, "", {{0.05, 0.022}}};  // simulated h(0.05) = 0.02
+    auto checks = gc::buildChecks(run, {profile}, paper, "loose");
+    std::map<std::string, gc::Check> byName;
+    for (const auto& c : checks) byName.emplace(c.name, c);
+    EXPECT_NEAR(byName.at("paper_L@0.66").error, (0.111 - 0.10) / 0.111, 1e-12);
+    EXPECT_NEAR(byName.at("paper_H@0.66").error, 0.0, 1e-12);
+    EXPECT_NEAR(byName.at("profile_rms@0.66").error, 0.002, 1e-12);
+    EXPECT_EQ(byName.count("paper_L@1.32"), 0u);  // the run stops at 0.66 s
+    EXPECT_NEAR(byName.at("mass").error, 0.0, 1e-15);
+
+    gc::applyTolerances(checks, {{"paper_L", 0.05}, {"paper_H", 0.01}});
+    for (const auto& c : checks) {
+        if (c.name == "paper_L@0.66") {
+            EXPECT_FALSE(c.passed());
+        } else if (c.name == "paper_H@0.66") {
+            EXPECT_TRUE(c.passed());
+        }
+    }
+    try {
+        gc::applyTolerances(checks, {{"paper_X", 0.1}});
+        FAIL();
+    } catch (const gc::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("no such check in this run; checks: paper_H@0.66"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
+TEST(Validation, CommandExitsNonZeroWhenAToleranceFails) {
+    const fs::path run = syntheticRun("cli");
+    const std::string experiments = GC_REFERENCE_DATA_DIR;
+    if (!fs::is_directory(experiments)) GTEST_SKIP() << "no reference data at " << experiments;
+    std::ostringstream out, err;
+    gc::cli::Context ctx{out, err};
+    const std::vector<std::string> base{"validate", run.string(), "--packing", "loose",
+                                        "--experiments", experiments};
+    auto args = base;
+    EXPECT_EQ(gc::cli::run(args, ctx), 0) << err.str();
+    EXPECT_NE(out.str().find("paper_L@0.66"), std::string::npos);
+    args.insert(args.end(), {"--tolerance", "paper_L=0.05"});
+    EXPECT_EQ(gc::cli::run(args, ctx), static_cast<int>(gc::ExitCode::Failure));
+    EXPECT_NE(err.str().find("validation failed: 1 of"), std::string::npos) << err.str();
+    args = base;
+    args[1] = (fs::path(::testing::TempDir()) / "gc-nothing").string();
+    EXPECT_EQ(gc::cli::run(args, ctx), static_cast<int>(gc::ExitCode::InvalidInput));
+}

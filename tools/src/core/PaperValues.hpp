@@ -1,0 +1,30 @@
+// The values Lee & Huang report (reference-data/lee-huang-paper.csv).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gc {
+
+struct PaperValue {
+    std::string source;    // table3, table4, sect4.2, ...
+    std::string packing;   // loose, dense
+    double time;           // s (NaN when not a time)
+    std::string variant;   // base, b=3, tau_p=rz, ...
+    std::string quantity;  // H, L, L_c0.1, c_max, ...
+    double value;          // in `unit`
+    std::string unit;
+    std::string note;
+};
+
+std::vector<PaperValue> loadPaperValues(const std::filesystem::path& csv);
+
+// The base-case value of `quantity` for a packing at a time, in SI units
+// (cm converted to m).
+std::optional<double> paperBaseValue(const std::vector<PaperValue>& values,
+                                     const std::string& packing, const std::string& quantity,
+                                     double time);
+
+}  // namespace gc

@@ -1,0 +1,101 @@
+#include "core/Validation.hpp"
+
+#include "core/Comparison.hpp"
+#include "core/Errors.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cmath>
+#include <limits>
+
+namespace gc {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool covers(const std::vector<Point>& s, double t) {
+    return !s.empty() && t >= s.front().x - 1e-9 && t <= s.back().x + 1e-9;
+}
+
+// The paper's base value of one quantity against the run's column at time t.
+void addPaperCheck(std::vector<Check>& checks, const RunResults& run,
+                   const std::vector<PaperValue>& paper, const std::string& packing,
+                   const std::string& quantity, const std::string& column, double t,
+                   const std::string& name) {
+    const auto reference = paperBaseValue(paper, packing, quantity, t);
+    const auto series = run.series(column);
+    if (!reference || !covers(series, t)) return;
+    const double value = interpolate(series, std::min(t, series.back().x));
+    checks.push_back({fmt::format("{}@{:g}", name, t),
+                      fmt::format("{} at t = {:g} s, paper's base case", column, t), value,
+                      *reference, std::abs(value - *reference) / *reference, "relative", {}});
+}
+
+void addExperimentChecks(std::vector<Check>& checks, const RunResults& run,
+                         const std::vector<MeasuredSeries>& experiments, const std::string& packing) {
+    for (const auto& m : experiments) {
+        if (m.packing != packing || m.suspect) continue;
+        if (m.kind == MeasuredSeries::Kind::Front) {
+            const auto norms = compareTimeSeries(m.points, run.series("L(c=0.1)"));
+            if (norms.samples == 0) continue;
+            checks.push_back({"front_rms",
+                              fmt::format("L(c=0.1) against the visible front ({} times)", norms.samples),
+                              kNaN, kNaN, norms.rms, "rms [m]", {}});
+        } else if (const auto* profile = run.profileNear("0.5", m.time, 0.006)) {
+            const auto norms = compareProfile(m.points, *profile);
+            checks.push_back({fmt::format("profile_rms@{:g}", m.time),
+                              fmt::format("h(x) of c = 0.5 against the free surface at {:g} s", m.time),
+                              kNaN, kNaN, norms.rms, "rms [m]", {}});
+        }
+    }
+}
+
+void addMassCheck(std::vector<Check>& checks, const RunResults& run) {
+    const auto mass = run.series("solid_mass");
+    const double change = std::abs(mass.back().y - mass.front().y) / mass.front().y;
+    checks.push_back({"mass", "relative change of the solid mass over the run", mass.back().y,
+                      mass.front().y, change, "relative", {}});
+}
+
+}  // namespace
+
+std::vector<Check> buildChecks(const RunResults& run, const std::vector<MeasuredSeries>& experiments,
+                               const std::vector<PaperValue>& paper, const std::string& packing) {
+    if (packing != "loose" && packing != "dense") {
+        throw InputError(fmt::format("--packing '{}': valid packings are loose, dense", packing));
+    }
+    std::vector<Check> checks;
+    if (packing == "loose") {
+        addPaperCheck(checks, run, paper, packing, "H", "H(c=0.5)", 0.66, "paper_H");
+        addPaperCheck(checks, run, paper, packing, "L", "L(c=0.5)", 0.66, "paper_L");
+        addPaperCheck(checks, run, paper, packing, "L", "L(c=0.5)", 1.32, "paper_L");
+        addPaperCheck(checks, run, paper, packing, "L_c0.1", "L(c=0.1)", 1.32, "paper_L01");
+    } else {
+        addPaperCheck(checks, run, paper, packing, "L", "L(c=0.5)", 9.0, "paper_L");
+    }
+    addExperimentChecks(checks, run, experiments, packing);
+    addMassCheck(checks, run);
+    return checks;
+}
+
+void applyTolerances(std::vector<Check>& checks, const std::map<std::string, double>& tolerances) {
+    for (const auto& [key, tolerance] : tolerances) {
+        bool matched = false;
+        for (auto& c : checks) {
+            if (c.name == key || c.name.rfind(key + "@", 0) == 0) {
+                c.tolerance = tolerance;
+                matched = true;
+            }
+        }
+        if (!matched) {
+            std::vector<std::string> names;
+            for (const auto& c : checks) names.push_back(c.name);
+            throw InputError(fmt::format("--tolerance {}: no such check in this run; checks: {}", key,
+                                         fmt::join(names, ", ")));
+        }
+    }
+}
+
+}  // namespace gc

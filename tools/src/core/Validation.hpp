@@ -1,0 +1,36 @@
+// The checks of `collapse validate`: a run against the paper's reported
+// values and the digitized experiments, each with an error measure that a
+// named tolerance can bound.
+#pragma once
+
+#include "core/PaperValues.hpp"
+#include "core/ReferenceData.hpp"
+#include "core/RunResults.hpp"
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gc {
+
+struct Check {
+    std::string name;         // e.g. "paper_L@0.66", "front_rms", "profile_rms@1.32"
+    std::string description;
+    double value;             // the run's number (m, or - for ratios)
+    double reference;         // the paper's or the experiment's (NaN for norms)
+    double error;             // relative error, RMS [m], or relative change
+    std::string errorKind;    // "relative", "rms [m]"
+    std::optional<double> tolerance;
+    bool passed() const { return !tolerance || error <= *tolerance; }
+};
+
+// Every check that the run's time span allows, for `packing` ("loose" or "dense").
+std::vector<Check> buildChecks(const RunResults& run, const std::vector<MeasuredSeries>& experiments,
+                               const std::vector<PaperValue>& paper, const std::string& packing);
+
+// Attaches tolerances: a key names a check, or all checks "key@..."; a key
+// that matches nothing is an InputError listing the check names.
+void applyTolerances(std::vector<Check>& checks, const std::map<std::string, double>& tolerances);
+
+}  // namespace gc
