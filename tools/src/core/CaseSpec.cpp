@@ -77,12 +77,7 @@ std::vector<std::string> allKeys() {
 }
 
 double parseDouble(const std::string& where, const std::string& key, const std::string& text) {
-    try {
-        std::size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used == text.size()) return v;
-    } catch (const std::exception&) {
-    }
+    if (const auto v = parseNumber(text)) return *v;
     throw InputError(fmt::format("{}: {} = '{}' is not a number", where, key, text));
 }
 

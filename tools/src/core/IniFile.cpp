@@ -11,6 +11,16 @@ namespace gc {
 
 namespace po = boost::program_options;
 
+std::optional<double> parseNumber(const std::string& text) {
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used == text.size()) return v;
+    } catch (const std::exception&) {
+    }
+    return std::nullopt;
+}
+
 IniFile IniFile::read(const std::filesystem::path& path) {
     std::ifstream is(path);
     if (!is) throw InputError(fmt::format("cannot read {}", path.string()));
@@ -48,12 +58,7 @@ const std::string& IniFile::require(const Section& s, const std::string& key) co
 
 double IniFile::requireNumber(const Section& s, const std::string& key) const {
     const std::string& text = require(s, key);
-    try {
-        std::size_t used = 0;
-        const double v = std::stod(text, &used);
-        if (used == text.size()) return v;
-    } catch (const std::exception&) {
-    }
+    if (const auto v = parseNumber(text)) return *v;
     throw InputError(fmt::format("{}: [{}] {} = '{}' is not a number", path_.string(), s.name,
                                  key, text));
 }

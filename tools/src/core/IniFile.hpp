@@ -11,6 +11,9 @@
 
 namespace gc {
 
+// The whole of `text` as a number, or nothing (no partial reads: "2s" is not 2).
+std::optional<double> parseNumber(const std::string& text);
+
 class IniFile {
 public:
     struct Section {
