@@ -19,6 +19,7 @@ target_compile_options(gc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
     -Wnon-virtual-dtor -Wold-style-cast -Wno-unused-parameter)
 
 find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
 
 if(GC_WITH_OPENFOAM)

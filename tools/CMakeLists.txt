@@ -10,6 +10,7 @@ add_library(gc_pipeline STATIC
     src/commands/closures/Table.cpp
     src/commands/closures/Taup.cpp
     src/commands/generate/Generate.cpp
+    src/commands/run/Run.cpp
     src/commands/validate/Validate.cpp
     src/core/CaseSpec.cpp
     src/core/CaseWriter.cpp
@@ -17,10 +18,12 @@ add_library(gc_pipeline STATIC
     src/core/Comparison.cpp
     src/core/Gnuplot.cpp
     src/core/IniFile.cpp
+    src/core/LocalEngine.cpp
     src/core/PaperValues.cpp
     src/core/Process.cpp
     src/core/ReferenceData.cpp
     src/core/RunResults.cpp
+    src/core/RunState.cpp
     src/core/Suggest.cpp
     src/core/Table.cpp
     src/core/Validation.cpp)
@@ -28,7 +31,7 @@ target_include_directories(gc_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(gc_pipeline PRIVATE
     GC_REFERENCE_DATA_DEFAULT="${PROJECT_SOURCE_DIR}/reference-data")
 target_link_libraries(gc_pipeline
-    PUBLIC gc_closures gc_diagnostics fmt::fmt Boost::program_options
+    PUBLIC gc_closures gc_diagnostics fmt::fmt Boost::program_options Threads::Threads
     PRIVATE gc_warnings)
 
 add_executable(collapse main.cpp)

@@ -65,3 +65,7 @@ add_test(NAME openfoam.regression.looseRunout
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression_test.sh
         ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_REFERENCE_DATA_DIR} ${GC_TEST_CASES})
 set_tests_properties(openfoam.regression.looseRunout PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
+add_test(NAME openfoam.run.localEngine
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_engine_test.sh
+        ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_TEST_CASES})
+set_tests_properties(openfoam.run.localEngine PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)

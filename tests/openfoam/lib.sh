@@ -39,16 +39,20 @@ vector_component() {
     ' "$1"
 }
 
-# diagnostics_column <case> <column name>: last value of a collapseDiagnostics column
+# diagnostics_column <case> <column name>: last value of a collapseDiagnostics
+# column (a resumed run writes under postProcessing/collapse/<restart time>:
+# the latest one counts)
 diagnostics_column() {
+    local start
+    start=$(ls "$1/postProcessing/collapse" | sort -g | tail -1)
     awk -v name="$2" '
         /^# Time/ { sub(/^# /, ""); n = split($0, h, /\t/); for (i = 1; i <= n; i++) { gsub(/ /, "", h[i]); if (h[i] == name) col = i } }
         !/^#/ { last = $col }
         END { if (!col) { print "no column " name > "/dev/stderr"; exit 1 } print last }
-    ' "$1"/postProcessing/collapse/0/collapseDiagnostics.dat
+    ' "$1/postProcessing/collapse/$start/collapseDiagnostics.dat"
 }
 
-# check <name> <value> <op> <bound>: op is lt, gt or a relative tolerance "within:<expected>"
+# check <name> <value> <op> <bound>: op is lt, gt, or near with bound "<expected>:<relative tolerance>"
 check() {
     awk -v name="$1" -v v="$2" -v op="$3" -v b="$4" 'BEGIN {
         ok = 0

@@ -2,6 +2,7 @@
 
 #include "commands/closures/ClosuresCommands.hpp"
 #include "commands/generate/Generate.hpp"
+#include "commands/run/Run.hpp"
 #include "commands/validate/Validate.hpp"
 
 namespace gc::cli {
@@ -13,6 +14,7 @@ const std::vector<Command>& topLevelCommands() {
              return dispatch(closuresCommands(), "collapse closures", args, ctx);
          }},
         {"generate", "write an OpenFOAM case directory from a case spec", generate},
+        {"run", "run case directories locally, a few at a time, resumable", runCommand},
         {"validate", "compare a run with the paper and the experiments; fail over tolerance", validate},
     };
     return table;

@@ -35,22 +35,32 @@ namespace {
 
 }  // namespace
 
-ProcessResult runProcess(const std::vector<std::string>& argv, const std::filesystem::path& cwd,
-                         const std::filesystem::path& log) {
-    if (argv.empty()) throw std::logic_error("runProcess: empty argv");
+int startProcess(const std::vector<std::string>& argv, const std::filesystem::path& cwd,
+                 const std::filesystem::path& log) {
+    if (argv.empty()) throw std::logic_error("startProcess: empty argv");
     if (!programAvailable(argv[0])) {
         throw Failure(fmt::format("program '{}' not found in PATH", argv[0]));
     }
+    const auto absoluteLog = std::filesystem::absolute(log);
     const pid_t pid = ::fork();
     if (pid < 0) throw Failure(fmt::format("cannot start {}: {}", argv[0], std::strerror(errno)));
-    if (pid == 0) execInChild(argv, cwd, std::filesystem::absolute(log));
+    if (pid == 0) execInChild(argv, cwd, absoluteLog);
+    return pid;
+}
+
+ProcessResult waitProcess(int pid) {
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) throw Failure(fmt::format("waiting for {} failed", argv[0]));
+        if (errno != EINTR) throw Failure(fmt::format("waiting for process {} failed", pid));
     }
     ProcessResult r;
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     return r;
+}
+
+ProcessResult runProcess(const std::vector<std::string>& argv, const std::filesystem::path& cwd,
+                         const std::filesystem::path& log) {
+    return waitProcess(startProcess(argv, cwd, log));
 }
 
 bool programAvailable(const std::string& program) {

@@ -1,4 +1,4 @@
-// Runs external programs (gnuplot now; OpenFOAM utilities and solvers later)
+// Runs external programs (gnuplot, OpenFOAM utilities and the solver)
 // without a shell, so arguments need no quoting.
 #pragma once
 
@@ -12,8 +12,15 @@ struct ProcessResult {
     int exitCode = -1;   // exit status, or 128 + signal number
 };
 
-// Runs argv[0] (looked up in PATH) with its output appended to `log`, in `cwd`.
-// Throws Failure when the program cannot be started.
+// Starts argv[0] (looked up in PATH) with its output appended to `log`, in
+// `cwd`; returns its pid. Throws Failure when the program cannot be started.
+int startProcess(const std::vector<std::string>& argv, const std::filesystem::path& cwd,
+                 const std::filesystem::path& log);
+
+// Waits for a started process.
+ProcessResult waitProcess(int pid);
+
+// startProcess, then waitProcess.
 ProcessResult runProcess(const std::vector<std::string>& argv, const std::filesystem::path& cwd,
                          const std::filesystem::path& log);
 

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# `collapse run`, the local engine, on coarse Case 2 runs:
+#  1. three runs on 2 workers, one made to diverge: the other two finish,
+#     the failure is reported with the tail of its log, exit status 1, and
+#     a second call redoes nothing;
+#  2. a campaign killed with kill -9 mid-run resumes from the last written
+#     time and finishes, with the same H and L as an uninterrupted run;
+#  3. SIGINT stops it cleanly: exit status 130, the run back to pending.
+# Usage: run_engine_test.sh <case2-loose spec> <work dir>
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+work=$2/engine
+rm -rf "$work" && mkdir -p "$work"
+short=(--set cell_size=0.005 --set time.end=0.2 --set write_interval=0.1)
+for name in a b bad; do generate_case "$1" "$work/$name" "${short[@]}"; done
+sed -i 's/volScalarFieldValue c 0.553/volScalarFieldValue c 0.59/' "$work/bad/system/setFieldsDict"
+
+# 1. a failing run does not take the others down
+status=0
+collapse run "$work/a" "$work/bad" "$work/b" --jobs 2 --progress 1 > "$work/run1.out" 2>&1 || status=$?
+check "exit status with one failed run" "$status" near "1:0"
+grep -q "^status=done" "$work/a/run-state" && grep -q "^status=done" "$work/b/run-state" \
+    || { echo "a and b are not done:"; cat "$work/run1.out"; exit 1; }
+grep -q "^status=failed" "$work/bad/run-state" || { echo "bad is not failed"; exit 1; }
+grep -q "bad: FAILED" "$work/run1.out" && grep -q "run diverged at t = " "$work/run1.out" \
+    || { echo "no failure report with the log tail:"; cat "$work/run1.out"; exit 1; }
+size=$(stat -c %s "$work/a/log.solver")
+collapse run "$work/a" "$work/b" > "$work/run2.out" 2>&1
+grep -q "a: done already" "$work/run2.out" || { cat "$work/run2.out"; exit 1; }
+check "log of a finished run untouched" "$(stat -c %s "$work/a/log.solver")" near "$size:0"
+
+# 2. kill -9, then resume
+long=(--set cell_size=0.005 --set time.end=0.6 --set write_interval=0.1)
+generate_case "$1" "$work/whole" "${long[@]}"
+generate_case "$1" "$work/killed" "${long[@]}"
+collapse run "$work/whole" > "$work/whole.out" 2>&1
+setsid collapse run "$work/killed" --progress 1 > "$work/killed.out" 2>&1 &
+for _ in $(seq 1 600); do
+    grep -q "^Time = 0.3" "$work/killed/log.solver" 2>/dev/null && break
+    sleep 0.1
+done
+pgid=$(ps -o pgid= -p $! | tr -d ' ')
+kill -9 -- "-$pgid"
+sleep 0.5
+grep -q "^status=running" "$work/killed/run-state" || { echo "killed run is not marked running"; exit 1; }
+collapse run "$work/killed" > "$work/resumed.out" 2>&1
+grep -q "killed: resuming" "$work/resumed.out" || { cat "$work/resumed.out"; exit 1; }
+for column in 'H(c=0.5)' 'L(c=0.5)'; do
+    check "resumed $column [m]" "$(diagnostics_column "$work/killed" "$column")" \
+        near "$(diagnostics_column "$work/whole" "$column"):0.001"
+done
+
+# 3. SIGINT
+generate_case "$1" "$work/interrupted" "${long[@]}"
+collapse run "$work/interrupted" > "$work/interrupted.out" 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do
+    grep -q "^Time = 0.1" "$work/interrupted/log.solver" 2>/dev/null && break
+    sleep 0.1
+done
+kill -INT $pid
+status=0
+wait $pid || status=$?
+check "exit status after SIGINT" "$status" near "130:0"
+grep -q "^status=pending" "$work/interrupted/run-state" || { cat "$work/interrupted/run-state"; exit 1; }
