@@ -30,6 +30,14 @@ add_library(gc_pipeline STATIC
 target_include_directories(gc_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(gc_pipeline PRIVATE
     GC_REFERENCE_DATA_DEFAULT="${PROJECT_SOURCE_DIR}/reference-data")
+if(GC_WITH_OPENFOAM)
+    # Built together: generated cases load this build's function objects by
+    # absolute path (dlopen does not search RUNPATH), and `collapse run`
+    # starts this build's solver.
+    target_compile_definitions(gc_pipeline PRIVATE
+        GC_SOLVER_DEFAULT="$<TARGET_FILE:granularTwoPhaseFoam>"
+        GC_FUNCTION_OBJECTS_DEFAULT="$<TARGET_FILE:granularCollapseFunctionObjects>")
+endif()
 target_link_libraries(gc_pipeline
     PUBLIC gc_closures gc_diagnostics fmt::fmt Boost::program_options Threads::Threads
     PRIVATE gc_warnings)

@@ -27,6 +27,16 @@ std::string header(const CaseSpec& s, const char* cls, const char* object) {
         s.name, cls, object);
 }
 
+// This build's library by absolute path (dlopen of a bare name searches only
+// LD_LIBRARY_PATH); the bare name when built without OpenFOAM.
+std::string functionObjectsLibrary() {
+#ifdef GC_FUNCTION_OBJECTS_DEFAULT
+    return GC_FUNCTION_OBJECTS_DEFAULT;
+#else
+    return "libgranularCollapseFunctionObjects.so";
+#endif
+}
+
 std::string controlDict(const CaseSpec& s) {
     const auto& t = s.time;
     return header(s, "dictionary", "controlDict") + fmt::format(
@@ -37,13 +47,13 @@ std::string controlDict(const CaseSpec& s) {
         "runTimeModifiable yes;\n\nadjustTimeStep  yes;\nmaxCo           {:.10g};\n"
         "maxCoDense      {:.10g};\nmaxDeltaT       {:.10g};\nminDeltaT       {:.10g};\n\n"
         "functions\n{{\n    collapse\n    {{\n        type            collapseDiagnostics;\n"
-        "        libs            (\"libgranularCollapseFunctionObjects.so\");\n"
+        "        libs            (\"{}\");\n"
         "        writeControl    adjustableRunTime;\n        writeInterval   {:.10g};\n"
         "        c               c;\n        p               p;\n        rhoF            {:.10g};\n"
         "        rhoS            {:.10g};\n        levels          (0.5 0.1);\n"
         "        bedProbes       ({:.10g});\n    }}\n}}\n",
         t.end, std::min(1e-5, t.maxDeltaT), t.writeInterval, t.maxCo, t.maxCoDense, t.maxDeltaT,
-        t.minDeltaT, t.diagnosticsInterval, s.material.rhoF, s.material.rhoS,
+        t.minDeltaT, functionObjectsLibrary(), t.diagnosticsInterval, s.material.rhoF, s.material.rhoS,
         fmt::join(s.bedProbes, " "));
 }
 

@@ -203,6 +203,13 @@ std::string readTail(const fs::path& p, std::size_t bytes) {
 
 }  // namespace
 
+std::string RunOptions::defaultSolver() {
+#ifdef GC_SOLVER_DEFAULT
+    if (fs::exists(GC_SOLVER_DEFAULT)) return GC_SOLVER_DEFAULT;
+#endif
+    return "granularTwoPhaseFoam";
+}
+
 std::string progressLine(const fs::path& caseDir) {
     const std::string log = readTail(caseDir / kLog, 8192);
     const std::string control = readTail(caseDir / "system/controlDict", 1 << 16);

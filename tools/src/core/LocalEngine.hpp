@@ -16,7 +16,10 @@ struct RunOptions {
     int jobs = 1;
     bool retryFailed = false;
     double progressSeconds = 10;
-    std::string solver = "granularTwoPhaseFoam";
+    std::string solver = defaultSolver();
+
+    // The solver built with this tool, else granularTwoPhaseFoam from PATH.
+    static std::string defaultSolver();
 };
 
 struct RunSummary {
