@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(granular-collapse VERSION 0.1.0 LANGUAGES CXX)
+project(granular-collapse VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes with a C compiler
 
 option(GC_WITH_OPENFOAM "Build the OpenFOAM solver library and its tests" ON)
 option(GC_BUILD_TESTS "Build the unit and integration tests" ON)
@@ -20,6 +20,7 @@ target_compile_options(gc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Boost REQUIRED COMPONENTS program_options)
 
 if(GC_WITH_OPENFOAM)

@@ -9,6 +9,7 @@ add_library(gc_pipeline STATIC
     src/commands/closures/ResponseTimeOptions.cpp
     src/commands/closures/Table.cpp
     src/commands/closures/Taup.cpp
+    src/commands/extract/Extract.cpp
     src/commands/generate/Generate.cpp
     src/commands/run/Run.cpp
     src/commands/validate/Validate.cpp
@@ -16,7 +17,9 @@ add_library(gc_pipeline STATIC
     src/core/CaseWriter.cpp
     src/core/ClosureSeries.cpp
     src/core/Comparison.cpp
+    src/core/Extraction.cpp
     src/core/Gnuplot.cpp
+    src/core/Hdf5File.cpp
     src/core/IniFile.cpp
     src/core/LocalEngine.cpp
     src/core/PaperValues.cpp
@@ -28,8 +31,14 @@ add_library(gc_pipeline STATIC
     src/core/Table.cpp
     src/core/Validation.cpp)
 target_include_directories(gc_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    OUTPUT_VARIABLE GC_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT GC_GIT_REVISION)
+    set(GC_GIT_REVISION "unknown")
+endif()
 target_compile_definitions(gc_pipeline PRIVATE
-    GC_REFERENCE_DATA_DEFAULT="${PROJECT_SOURCE_DIR}/reference-data")
+    GC_REFERENCE_DATA_DEFAULT="${PROJECT_SOURCE_DIR}/reference-data"
+    GC_GIT_REVISION="${GC_GIT_REVISION}")
 if(GC_WITH_OPENFOAM)
     # Built together: generated cases load this build's function objects by
     # absolute path (dlopen does not search RUNPATH), and `collapse run`
@@ -40,6 +49,7 @@ if(GC_WITH_OPENFOAM)
 endif()
 target_link_libraries(gc_pipeline
     PUBLIC gc_closures gc_diagnostics fmt::fmt Boost::program_options Threads::Threads
+    PRIVATE hdf5::hdf5
     PRIVATE gc_warnings)
 
 add_executable(collapse main.cpp)

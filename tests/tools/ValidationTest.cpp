@@ -4,6 +4,7 @@
 #include "core/Errors.hpp"
 #include "core/RunResults.hpp"
 #include "core/Validation.hpp"
+#include "SyntheticRun.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,23 +18,8 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path kReference = fs::path(GC_SOURCE_DIR) / "reference-data";
-
-const char* kHeader =
-    "# Granular collapse diagnostics (SI units)\n"
-    "# Time        \tH(c=0.5)      \tL(c=0.5)      \tH(c=0.1)      \tL(c=0.1)      \tc_max\tsolid_mass\n";
-
-// A run whose L(c=0.5) at 0.66 s is 0.1 m (paper: 0.111) and H 0.033 (paper: 0.033).
-fs::path syntheticRun(const std::string& name) {
-    const fs::path dir = fs::path(::testing::TempDir()) / ("gc-run-" + name);
-    fs::remove_all(dir);
-    const fs::path out = dir / "postProcessing/collapse/0";
-    fs::create_directories(out);
-    std::ofstream(out / "collapseDiagnostics.dat")
-        << kHeader << "0.01\t0.048\t0.06\t0.05\t0.062\t0.553\t1\n"
-        << "0.66\t0.033\t0.10\t0.04\t0.16\t0.554\t1\n";
-    std::ofstream(out / "profile_c0.5.dat") << "# c = 0.5\n0.66\t0.0\t0.03\n0.66\t0.1\t0.01\n";
-    return dir;
-}
+using gc::test::kHeader;
+using gc::test::syntheticRun;
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 #include "cli/Commands.hpp"
 
 #include "commands/closures/ClosuresCommands.hpp"
+#include "commands/extract/Extract.hpp"
 #include "commands/generate/Generate.hpp"
 #include "commands/run/Run.hpp"
 #include "commands/validate/Validate.hpp"
@@ -15,6 +16,7 @@ const std::vector<Command>& topLevelCommands() {
          }},
         {"generate", "write an OpenFOAM case directory from a case spec", generate},
         {"run", "run case directories locally, a few at a time, resumable", runCommand},
+        {"extract", "turn finished runs into HDF5 files (docs/hdf5-schema.md)", extract},
         {"validate", "compare a run with the paper and the experiments; fail over tolerance", validate},
     };
     return table;
