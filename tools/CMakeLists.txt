@@ -11,6 +11,7 @@ add_library(gc_pipeline STATIC
     src/commands/closures/Taup.cpp
     src/commands/extract/Extract.cpp
     src/commands/generate/Generate.cpp
+    src/commands/report/Report.cpp
     src/commands/run/Run.cpp
     src/commands/validate/Validate.cpp
     src/core/CaseSpec.cpp
@@ -25,6 +26,7 @@ add_library(gc_pipeline STATIC
     src/core/PaperValues.cpp
     src/core/Process.cpp
     src/core/ReferenceData.cpp
+    src/core/Report.cpp
     src/core/RunResults.cpp
     src/core/RunState.cpp
     src/core/Suggest.cpp

@@ -39,7 +39,7 @@ TEST(RunResults, AResumedRunReadsAsOne) {
     const fs::path later = run / "postProcessing/collapse/0.5";
     fs::create_directories(later);
     std::ofstream(later / "collapseDiagnostics.dat")
-        << kHeader << "0.66\t0.032\t0.105\t0.04\t0.16\t0.554\t1\n";
+        << kHeader << "0.66\t0.032\t0.105\t0.04\t0.16\t0.554\t200\t-20\t180\t1\n";
     const auto L = gc::readRunResults(run).series("L(c=0.5)");
     ASSERT_EQ(L.size(), 2u);
     EXPECT_DOUBLE_EQ(L[1].y, 0.105);

@@ -3,6 +3,7 @@
 #include "commands/closures/ClosuresCommands.hpp"
 #include "commands/extract/Extract.hpp"
 #include "commands/generate/Generate.hpp"
+#include "commands/report/Report.hpp"
 #include "commands/run/Run.hpp"
 #include "commands/validate/Validate.hpp"
 
@@ -17,6 +18,7 @@ const std::vector<Command>& topLevelCommands() {
         {"generate", "write an OpenFOAM case directory from a case spec", generate},
         {"run", "run case directories locally, a few at a time, resumable", runCommand},
         {"extract", "turn finished runs into HDF5 files (docs/hdf5-schema.md)", extract},
+        {"report", "Markdown and HTML report with figures of runs against the experiments", report},
         {"validate", "compare a run with the paper and the experiments; fail over tolerance", validate},
     };
     return table;

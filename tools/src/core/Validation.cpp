@@ -80,6 +80,18 @@ std::vector<Check> buildChecks(const RunResults& run, const std::vector<Measured
     return checks;
 }
 
+std::string formatValue(const Check& c, double v) {
+    if (std::isnan(v)) return "-";
+    return c.name == "mass" ? fmt::format("{:.6g}", v) : fmt::format("{:.2f} cm", 100 * v);
+}
+
+std::string formatError(const Check& c, double e) {
+    if (std::isnan(e)) return "-";
+    return c.errorKind == "relative" ? fmt::format("{:.3g} %", 100 * e) : fmt::format("{:.2f} cm", 100 * e);
+}
+
+std::string statusOf(const Check& c) { return !c.tolerance ? "report" : c.passed() ? "ok" : "FAIL"; }
+
 void applyTolerances(std::vector<Check>& checks, const std::map<std::string, double>& tolerances) {
     for (const auto& [key, tolerance] : tolerances) {
         bool matched = false;

@@ -29,6 +29,12 @@ struct Check {
 std::vector<Check> buildChecks(const RunResults& run, const std::vector<MeasuredSeries>& experiments,
                                const std::vector<PaperValue>& paper, const std::string& packing);
 
+// Display of a check's numbers: lengths in cm, relative errors in %, other
+// values as numbers; "-" for NaN.
+std::string formatValue(const Check& c, double v);
+std::string formatError(const Check& c, double e);
+std::string statusOf(const Check& c);  // "report" (no tolerance), "ok" or "FAIL"
+
 // Attaches tolerances: a key names a check, or all checks "key@..."; a key
 // that matches nothing is an InputError listing the check names.
 void applyTolerances(std::vector<Check>& checks, const std::map<std::string, double>& tolerances);

@@ -26,25 +26,13 @@ std::map<std::string, double> parseTolerances(const std::vector<std::string>& it
     return tolerances;
 }
 
-std::string shown(double v, const std::string& kind) {
-    if (std::isnan(v)) return "-";
-    if (kind == "relative") return fmt::format("{:.3g} %", 100 * v);
-    return fmt::format("{:.2f} cm", 100 * v);
-}
-
-std::string length(double v) { return std::isnan(v) ? "-" : fmt::format("{:.2f} cm", 100 * v); }
-
 void printTable(const std::vector<Check>& checks, std::ostream& os) {
     fmt::print(os, "{:<18} {:>10} {:>10} {:>10} {:>10}  {}\n", "check", "run", "reference", "error",
                "tolerance", "status");
     for (const auto& c : checks) {
-        const bool isLength = c.name != "mass";
-        fmt::print(os, "{:<18} {:>10} {:>10} {:>10} {:>10}  {}\n", c.name,
-                   isLength ? length(c.value) : fmt::format("{:.6g}", c.value),
-                   isLength ? length(c.reference) : fmt::format("{:.6g}", c.reference),
-                   shown(c.error, c.errorKind),
-                   c.tolerance ? shown(*c.tolerance, c.errorKind) : "-",
-                   !c.tolerance ? "report" : c.passed() ? "ok" : "FAIL");
+        fmt::print(os, "{:<18} {:>10} {:>10} {:>10} {:>10}  {}\n", c.name, formatValue(c, c.value),
+                   formatValue(c, c.reference), formatError(c, c.error),
+                   c.tolerance ? formatError(c, *c.tolerance) : "-", statusOf(c));
     }
 }
 

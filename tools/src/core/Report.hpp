@@ -1,0 +1,31 @@
+// `collapse report`: Markdown and HTML with PNG figures (gnuplot) for runs:
+// free surfaces against the experiment at each measured time (as the
+// paper's Figs. 4, 5), fronts against time, c_max(t) (Fig. 8), the pore
+// pressure extremes (Fig. 12) and at the bed probe at x = 2 cm, and the
+// table of validation checks.
+#pragma once
+
+#include "core/ReferenceData.hpp"
+#include "core/RunResults.hpp"
+#include "core/Validation.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace gc {
+
+struct ReportedRun {
+    std::string name;       // section title and figure prefix
+    std::string packing;    // loose or dense
+    RunResults results;
+    std::vector<Check> checks;
+};
+
+// Writes <outDir>/report.md, report.html and the figures (PNG, with their
+// CSV data and gnuplot scripts) for every run.
+void writeReport(const std::vector<ReportedRun>& runs,
+                 const std::vector<MeasuredSeries>& experiments,
+                 const std::filesystem::path& outDir);
+
+}  // namespace gc
