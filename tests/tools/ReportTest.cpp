@@ -1,6 +1,7 @@
 // `collapse report` on a synthetic run and the real experiments.
 #include "cli/Command.hpp"
 #include "core/Process.hpp"
+#include "core/Table.hpp"
 #include "SyntheticRun.hpp"
 
 #include <gtest/gtest.h>
@@ -10,17 +11,6 @@
 #include <sstream>
 
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string readText(const fs::path& p) {
-    std::ifstream is(p);
-    std::ostringstream ss;
-    ss << is.rdbuf();
-    return ss.str();
-}
-
-}  // namespace
 
 TEST(Report, MarkdownHtmlAndFiguresFromTheRun) {
     if (!gc::programAvailable("gnuplot")) GTEST_SKIP() << "gnuplot not installed";
@@ -36,10 +26,10 @@ TEST(Report, MarkdownHtmlAndFiguresFromTheRun) {
                            ctx),
               0)
         << e.str();
-    const std::string md = readText(out / "report.md");
+    const std::string md = gc::readTextFile(out / "report.md");
     EXPECT_NE(md.find("| paper_L@0.66 | 10.00 cm | 11.10 cm | 9.91 % | - | report |"), std::string::npos) << md;
     EXPECT_NE(md.find("![free surface at t = 0.66 s](gc-run-report_profile_0.66s.png)"), std::string::npos) << md;
-    const std::string html = readText(out / "report.html");
+    const std::string html = gc::readTextFile(out / "report.html");
     EXPECT_NE(html.find("<table>"), std::string::npos);
     EXPECT_NE(html.find("<img src=\"gc-run-report_front.png\">"), std::string::npos) << html;
     for (const char* png : {"gc-run-report_profile_0.66s.png", "gc-run-report_front.png",

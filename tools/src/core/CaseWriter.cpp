@@ -171,13 +171,6 @@ std::map<std::string, std::string> caseFiles(const CaseSpec& s) {
 
 namespace {
 
-std::string readText(const fs::path& p) {
-    std::ifstream is(p);
-    std::ostringstream ss;
-    ss << is.rdbuf();
-    return ss.str();
-}
-
 std::string firstDifference(const std::string& a, const std::string& b) {
     std::istringstream la(a), lb(b);
     for (std::string x, y; std::getline(la, x);) {
@@ -197,7 +190,7 @@ WriteOutcome writeCase(const CaseSpec& spec, const fs::path& dir) {
                 "{} exists and is not a generated case (no {}): choose another --out", dir.string(),
                 kSpecRecord));
         }
-        const std::string previous = readText(record);
+        const std::string previous = readTextFile(record);
         if (previous == files.at(kSpecRecord)) return WriteOutcome::Unchanged;
         throw InputError(fmt::format(
             "{} was generated from other parameters: {} differs; remove it or choose another --out",

@@ -2,8 +2,10 @@
 
 #include "core/Errors.hpp"
 #include "core/Hdf5File.hpp"
+#include "core/IniFile.hpp"
 #include "core/RunResults.hpp"
 #include "core/RunState.hpp"
+#include "core/Table.hpp"
 
 #include <fmt/format.h>
 
@@ -16,13 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string readText(const fs::path& p) {
-    std::ifstream is(p);
-    std::ostringstream ss;
-    ss << is.rdbuf();
-    return ss.str();
-}
-
 // The rest of the line after the first `key`, up to a space or newline.
 std::string valueAfter(const std::string& text, const std::string& key) {
     const auto at = text.find(key);
@@ -34,26 +29,21 @@ std::string valueAfter(const std::string& text, const std::string& key) {
 // Every "key = value" of the resolved spec as an attribute of /parameters,
 // numbers as numbers.
 void writeParameters(Hdf5File& h5, const fs::path& caseDir) {
-    std::istringstream spec(readText(caseDir / "case-spec.ini"));
+    std::istringstream spec(readTextFile(caseDir / "case-spec.ini"));
     for (std::string line; std::getline(spec, line);) {
         const auto eq = line.find(" = ");
         if (eq == std::string::npos) continue;
         const std::string key = line.substr(0, eq), value = line.substr(eq + 3);
-        try {
-            std::size_t used = 0;
-            const double v = std::stod(value, &used);
-            if (used == value.size()) {
-                h5.writeAttribute("/parameters", key, v);
-                continue;
-            }
-        } catch (const std::exception&) {
+        if (const auto number = parseNumber(value)) {
+            h5.writeAttribute("/parameters", key, *number);
+        } else {
+            h5.writeAttribute("/parameters", key, value);
         }
-        h5.writeAttribute("/parameters", key, value);
     }
 }
 
 void writeRunInfo(Hdf5File& h5, const fs::path& caseDir) {
-    const std::string log = readText(caseDir / "log.solver");
+    const std::string log = readTextFile(caseDir / "log.solver");
     double steps = 0;
     for (auto at = log.find("\nTime = "); at != std::string::npos; at = log.find("\nTime = ", at + 1)) {
         ++steps;
@@ -65,7 +55,7 @@ void writeRunInfo(Hdf5File& h5, const fs::path& caseDir) {
     h5.writeAttribute("/", "run_status", toString(state.status));
     h5.writeAttribute("/", "wall_seconds", state.wallSeconds);
     h5.writeAttribute("/", "time_steps", steps);
-    const std::string cells = valueAfter(readText(caseDir / "constant/polyMesh/owner"), "nCells:");
+    const std::string cells = valueAfter(readTextFile(caseDir / "constant/polyMesh/owner"), "nCells:");
     h5.writeAttribute("/", "cells", cells == "unknown" ? 0.0 : std::stod(cells));
 }
 

@@ -34,6 +34,13 @@ void writeCsvFile(const Table& table, const std::filesystem::path& path) {
     writeFileAtomically(path, text.str());
 }
 
+std::string readTextFile(const std::filesystem::path& path) {
+    std::ifstream is(path, std::ios::binary);
+    std::ostringstream text;
+    text << is.rdbuf();
+    return text.str();
+}
+
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text) {
     const std::filesystem::path tmp = path.string() + ".tmp";
     {

@@ -22,4 +22,7 @@ void writeCsvFile(const Table& table, const std::filesystem::path& path);
 // Writes `text` to `path` atomically (temporary file in the same folder, then rename).
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 
+// The whole file as text; empty when it cannot be read.
+std::string readTextFile(const std::filesystem::path& path);
+
 }  // namespace gc
