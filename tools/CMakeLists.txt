@@ -3,7 +3,9 @@
 add_library(gc_pipeline STATIC
     src/cli/Command.cpp
     src/cli/Commands.cpp
+    src/cli/Interrupt.cpp
     src/cli/Options.cpp
+    src/commands/campaign/Campaign.cpp
     src/commands/closures/Cr.cpp
     src/commands/closures/Plot.cpp
     src/commands/closures/ResponseTimeOptions.cpp
@@ -40,6 +42,7 @@ if(NOT GC_GIT_REVISION)
 endif()
 target_compile_definitions(gc_pipeline PRIVATE
     GC_REFERENCE_DATA_DEFAULT="${PROJECT_SOURCE_DIR}/reference-data"
+    GC_CASES_DEFAULT="${PROJECT_SOURCE_DIR}/cases"
     GC_GIT_REVISION="${GC_GIT_REVISION}")
 if(GC_WITH_OPENFOAM)
     # Built together: generated cases load this build's function objects by

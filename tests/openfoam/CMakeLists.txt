@@ -69,3 +69,6 @@ add_test(NAME openfoam.run.localEngine
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_engine_test.sh
         ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_TEST_CASES})
 set_tests_properties(openfoam.run.localEngine PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)
+add_test(NAME openfoam.campaign.validateEndToEnd
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh ${GC_REFERENCE_DATA_DIR} ${GC_TEST_CASES})
+set_tests_properties(openfoam.campaign.validateEndToEnd PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)

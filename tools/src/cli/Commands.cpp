@@ -1,5 +1,6 @@
 #include "cli/Commands.hpp"
 
+#include "commands/campaign/Campaign.hpp"
 #include "commands/closures/ClosuresCommands.hpp"
 #include "commands/extract/Extract.hpp"
 #include "commands/generate/Generate.hpp"
@@ -15,6 +16,7 @@ const std::vector<Command>& topLevelCommands() {
          [](const Args& args, Context& ctx) {
              return dispatch(closuresCommands(), "collapse closures", args, ctx);
          }},
+        {"campaign", "the validation campaign in one command (campaign validate)", campaign},
         {"generate", "write an OpenFOAM case directory from a case spec", generate},
         {"run", "run case directories locally, a few at a time, resumable", runCommand},
         {"extract", "turn finished runs into HDF5 files (docs/hdf5-schema.md)", extract},

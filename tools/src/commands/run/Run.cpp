@@ -1,5 +1,6 @@
 #include "commands/run/Run.hpp"
 
+#include "cli/Interrupt.hpp"
 #include "cli/Options.hpp"
 #include "core/Errors.hpp"
 #include "core/LocalEngine.hpp"
@@ -7,43 +8,9 @@
 #include <fmt/ostream.h>
 #include <fmt/ranges.h>
 
-#include <signal.h>
-
-#include <atomic>
 #include <thread>
 
 namespace gc::cli {
-
-namespace {
-
-std::atomic<bool> interrupted{false};
-
-void onInterrupt(int) { interrupted = true; }
-
-// Ctrl-C (SIGINT) and SIGTERM stop the campaign cleanly instead of killing it.
-class InterruptGuard {
-public:
-    InterruptGuard() {
-        interrupted = false;
-        struct sigaction action {};
-        action.sa_handler = onInterrupt;
-        sigemptyset(&action.sa_mask);
-        ::sigaction(SIGINT, &action, &oldInt_);
-        ::sigaction(SIGTERM, &action, &oldTerm_);
-    }
-    ~InterruptGuard() {
-        ::sigaction(SIGINT, &oldInt_, nullptr);
-        ::sigaction(SIGTERM, &oldTerm_, nullptr);
-    }
-    InterruptGuard(const InterruptGuard&) = delete;
-    InterruptGuard& operator=(const InterruptGuard&) = delete;
-
-private:
-    struct sigaction oldInt_ {};
-    struct sigaction oldTerm_ {};
-};
-
-}  // namespace
 
 int runCommand(const Args& args, Context& ctx) {
     const std::string usage = "collapse run CASE_DIR... [--jobs N] [--retry-failed] [--progress SECONDS]";
@@ -65,10 +32,11 @@ int runCommand(const Args& args, Context& ctx) {
     requireInRange(options.progressSeconds > 0, "--progress", options.progressSeconds, "> 0");
 
     InterruptGuard guard;
-    const auto summary = runCases({cases.begin(), cases.end()}, options, ctx.out, interrupted);
+    const auto summary =
+        runCases({cases.begin(), cases.end()}, options, ctx.out, InterruptGuard::requested());
     fmt::print(ctx.out, "[collapse run] {} done, {} failed, {} interrupted, of {}\n", summary.done,
                summary.failed, summary.interrupted, cases.size());
-    if (summary.interrupted > 0 || interrupted) return static_cast<int>(ExitCode::Interrupted);
+    if (summary.interrupted > 0 || InterruptGuard::requested()) return static_cast<int>(ExitCode::Interrupted);
     if (summary.failed > 0) {
         throw Failure(fmt::format("{} of {} runs failed:\n  {}", summary.failed, cases.size(),
                                   fmt::join(summary.failures, "\n  ")));

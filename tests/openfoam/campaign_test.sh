@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The validation campaign end to end on 1 cm grids (the README's main
+# command uses 2 and 5 mm): generate, run, extract, validate, report; then
+# the same command again finds everything done and redoes nothing.
+# Usage: campaign_test.sh <experiments dir> <work dir>
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+out=$2/campaign
+rm -rf "$out"
+collapse campaign validate --out "$out" --experiments "$1" --cell-size 0.01 --dense-cell-size 0.01 \
+    > "$out.log" 2>&1 || { tail -30 "$out.log"; exit 1; }
+for f in report/report.html report/report.md validation-case2-loose.txt validation-case3-dense.txt \
+         runs/case2-loose/results.h5 runs/case3-dense/results.h5 report/case2-loose_front.png; do
+    [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
+done
+grep -q "paper_L@0.66" "$out/validation-case2-loose.txt" || { cat "$out/validation-case2-loose.txt"; exit 1; }
+size=$(stat -c %s "$out/runs/case2-loose/log.solver")
+collapse campaign validate --out "$out" --experiments "$1" --cell-size 0.01 --dense-cell-size 0.01 \
+    > "$out.again.log" 2>&1
+grep -q "case2-loose: done already" "$out.again.log" && grep -q "case3-dense: done already" "$out.again.log" \
+    || { cat "$out.again.log"; exit 1; }
+check "solver log of a finished run untouched" "$(stat -c %s "$out/runs/case2-loose/log.solver")" near "$size:0"
+# Another grid in the same folder would mix runs: refused before anything runs.
+if collapse campaign validate --out "$out" --experiments "$1" --cell-size 0.005 > "$out.other.log" 2>&1; then
+    echo "a campaign folder made with another grid was reused"; exit 1
+fi
+grep -q "generated from other parameters" "$out.other.log" || { cat "$out.other.log"; exit 1; }
+echo "campaign end to end, resumed, and guarded: ok"

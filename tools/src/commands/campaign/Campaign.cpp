@@ -1,0 +1,113 @@
+// `collapse campaign validate`: the validation campaign in one command:
+// generate the Table 2 submerged cases, run them, extract, validate, report.
+#include "commands/campaign/Campaign.hpp"
+
+#include "cli/Commands.hpp"
+#include "cli/Interrupt.hpp"
+#include "cli/Options.hpp"
+#include "core/CaseWriter.hpp"
+#include "core/Errors.hpp"
+#include "core/Extraction.hpp"
+#include "core/LocalEngine.hpp"
+#include "core/Report.hpp"
+#include "core/RunState.hpp"
+#include "core/Table.hpp"
+
+#include <fmt/ostream.h>
+#include <fmt/ranges.h>
+
+#include <thread>
+
+namespace gc::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CampaignCase {
+    std::string spec;     // file in the cases folder
+    std::string packing;
+    double cellSize;
+};
+
+std::string checksText(const std::vector<Check>& checks) {
+    std::string text = fmt::format("{:<18} {:>10} {:>10} {:>10}  {}\n", "check", "run", "reference",
+                                   "error", "status");
+    for (const auto& c : checks) {
+        text += fmt::format("{:<18} {:>10} {:>10} {:>10}  {}\n", c.name, formatValue(c, c.value),
+                            formatValue(c, c.reference), formatError(c, c.error), statusOf(c));
+    }
+    return text;
+}
+
+int validateCampaign(const Args& args, Context& ctx) {
+    const std::string usage =
+        "collapse campaign validate --out DIR --experiments DIR [--cell-size M] "
+        "[--dense-cell-size M] [--jobs N] [--cases DIR] [--reference-data DIR]";
+    std::string out, experiments, cases = GC_CASES_DEFAULT, referenceData = GC_REFERENCE_DATA_DEFAULT;
+    double looseCell = 0.002, denseCell = 0.005;
+    RunOptions options;
+    options.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    po::options_description desc("options");
+    desc.add_options()
+        ("out", po::value(&out)->required(), "campaign folder (runs/, validation-*.txt, report/); a rerun resumes it")
+        ("experiments", po::value(&experiments)->required(), "folder of the digitized Rondon et al. (2011) files")
+        ("cell-size", po::value(&looseCell)->default_value(looseCell), "grid of Case 2 [m]; the paper's is 0.001")
+        ("dense-cell-size", po::value(&denseCell)->default_value(denseCell), "grid of Case 3 [m] (it diverges at 0.002, docs/numerics.md)")
+        ("jobs,j", po::value(&options.jobs)->default_value(options.jobs), "runs at a time")
+        ("cases", po::value(&cases)->default_value(cases), "folder of the case specs")
+        ("reference-data", po::value(&referenceData)->default_value(referenceData), "the project's reference-data folder");
+    const auto vm = parseOptions(desc, args, usage, ctx);
+    if (!vm) return 0;
+
+    // Everything that can be wrong in the input is checked before any run starts.
+    const auto paper = loadPaperValues(fs::path(referenceData) / "lee-huang-paper.csv");
+    const auto measured = loadExperiments(experiments, fs::path(referenceData) / "rondon2011.ini");
+    const std::vector<CampaignCase> plan{{"case2-loose", "loose", looseCell},
+                                         {"case3-dense", "dense", denseCell}};
+    std::vector<fs::path> runDirs;
+    for (const auto& c : plan) {
+        const auto spec = readCaseSpec(fs::path(cases) / (c.spec + ".ini"),
+                                       {fmt::format("mesh.cell_size={:.17g}", c.cellSize)});
+        runDirs.push_back(fs::path(out) / "runs" / c.spec);
+        fs::create_directories(runDirs.back().parent_path());
+        writeCase(spec, runDirs.back());
+    }
+
+    InterruptGuard guard;
+    const RunSummary summary = runCases(runDirs, options, ctx.out, InterruptGuard::requested());
+    if (summary.interrupted > 0 || InterruptGuard::requested()) return static_cast<int>(ExitCode::Interrupted);
+
+    std::vector<ReportedRun> reported;
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+        if (readRunState(runDirs[i]).status != RunStatus::Done) continue;
+        extractRun(runDirs[i], runDirs[i] / "results.h5");
+        RunResults results = readRunResults(runDirs[i]);
+        auto checks = buildChecks(results, measured, paper, plan[i].packing);
+        const std::string text = checksText(checks);
+        writeFileAtomically(fs::path(out) / ("validation-" + plan[i].spec + ".txt"), text);
+        fmt::print(ctx.out, "\n{} ({} packing):\n{}", plan[i].spec, plan[i].packing, text);
+        reported.push_back({plan[i].spec, plan[i].packing, std::move(results), std::move(checks)});
+    }
+    if (!reported.empty()) {
+        writeReport(reported, measured, fs::path(out) / "report");
+        fmt::print(ctx.out, "\nreport: {}\n", (fs::path(out) / "report" / "report.html").string());
+    }
+    if (summary.failed > 0) {
+        throw Failure(fmt::format("{} of {} runs failed:\n  {}", summary.failed, plan.size(),
+                                  fmt::join(summary.failures, "\n  ")));
+    }
+    return 0;
+}
+
+}  // namespace
+
+int campaign(const Args& args, Context& ctx) {
+    static const std::vector<Command> table = {
+        {"validate", "generate, run, extract, validate and report the Table 2 submerged cases",
+         validateCampaign},
+    };
+    return dispatch(table, "collapse campaign", args, ctx);
+}
+
+}  // namespace gc::cli
