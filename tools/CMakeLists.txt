@@ -6,6 +6,7 @@ add_library(gc_pipeline STATIC
     src/cli/Interrupt.cpp
     src/cli/Options.cpp
     src/commands/campaign/Campaign.cpp
+    src/commands/campaign/SensitivityCampaign.cpp
     src/commands/closures/Cr.cpp
     src/commands/closures/Plot.cpp
     src/commands/closures/ResponseTimeOptions.cpp
@@ -31,6 +32,7 @@ add_library(gc_pipeline STATIC
     src/core/Report.cpp
     src/core/RunResults.cpp
     src/core/RunState.cpp
+    src/core/Sensitivity.cpp
     src/core/Suggest.cpp
     src/core/Table.cpp
     src/core/Validation.cpp)

@@ -106,6 +106,8 @@ int campaign(const Args& args, Context& ctx) {
     static const std::vector<Command> table = {
         {"validate", "generate, run, extract, validate and report the Table 2 submerged cases",
          validateCampaign},
+        {"sensitivity", "the paper's Table 3 or 4: one run per varied value, table and tornado chart",
+         sensitivityCampaign},
     };
     return dispatch(table, "collapse campaign", args, ctx);
 }

@@ -4,7 +4,10 @@
 
 namespace gc::cli {
 
-// `collapse campaign validate --out DIR --experiments DIR [options]`
+// `collapse campaign validate|sensitivity ...`
 int campaign(const Args& args, Context& ctx);
+
+// `collapse campaign sensitivity --out DIR --packing loose|dense [options]`
+int sensitivityCampaign(const Args& args, Context& ctx);
 
 }  // namespace gc::cli

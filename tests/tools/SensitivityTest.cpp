@@ -1,0 +1,42 @@
+// Sensitivity plans read from the paper's Tables 3 and 4.
+#include "core/CaseSpec.hpp"
+#include "core/Sensitivity.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path kSource = GC_SOURCE_DIR;
+}
+
+TEST(Sensitivity, Table3BecomesRunnableOverrides) {
+    const auto paper = gc::loadPaperValues(kSource / "reference-data/lee-huang-paper.csv");
+    std::vector<std::string> skipped;
+    const auto plan = gc::sensitivityPlan(paper, "loose", skipped);
+    // 13 parameters in Table 3, two values each (tau_p: three); 1/sigma_c left out
+    EXPECT_EQ(plan.size(), 25u);
+    EXPECT_EQ(skipped.size(), 2u);
+    const auto rz = std::find_if(plan.begin(), plan.end(), [](const auto& v) { return v.name == "tau_p=rz"; });
+    ASSERT_NE(rz, plan.end());
+    EXPECT_EQ(rz->overrides, std::vector<std::string>{"tau_p.model=rz"});
+    // Every variant is a valid spec once applied to the loose case.
+    for (const auto& v : plan) {
+        EXPECT_NO_THROW(gc::readCaseSpec(kSource / "cases/case2-loose.ini", v.overrides)) << v.name;
+    }
+}
+
+TEST(Sensitivity, Table4LeavesOutTheUnstatedValues) {
+    const auto paper = gc::loadPaperValues(kSource / "reference-data/lee-huang-paper.csv");
+    std::vector<std::string> skipped;
+    const auto plan = gc::sensitivityPlan(paper, "dense", skipped);
+    // K and chi rows give three values without the parameter values
+    EXPECT_EQ(std::count_if(skipped.begin(), skipped.end(),
+                            [](const auto& s) { return s.find("three values") != std::string::npos; }),
+              6);
+    EXPECT_EQ(gc::variantSlug("tau_p=rz"), "tau_p_rz");
+    EXPECT_EQ(gc::variantSlug("c_i=0.554"), "c_i_0.554");
+}

@@ -1,0 +1,41 @@
+#include "core/Sensitivity.hpp"
+
+#include "core/Errors.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <set>
+
+namespace gc {
+
+std::vector<Variant> sensitivityPlan(const std::vector<PaperValue>& paper, const std::string& packing,
+                                     std::vector<std::string>& skipped) {
+    const std::string table = packing == "loose" ? "table3" : packing == "dense" ? "table4" : "";
+    if (table.empty()) throw InputError(fmt::format("--packing '{}': valid packings are loose, dense", packing));
+    std::vector<Variant> plan;
+    std::set<std::string> seen;
+    for (const auto& v : paper) {
+        if (v.source != table || v.variant == "base" || !seen.insert(v.variant).second) continue;
+        const auto eq = v.variant.find('=');
+        const std::string parameter = v.variant.substr(0, eq), value = v.variant.substr(eq + 1);
+        if (value.find("..") != std::string::npos) {
+            skipped.push_back(v.variant + ": the paper gives three values without the parameter values");
+        } else if (parameter == "1/sigma_c") {
+            skipped.push_back(v.variant + ": sigma_c acts through the turbulence model only; laminar runs ignore it");
+        } else if (parameter == "tau_p") {
+            plan.push_back({v.variant, parameter, {"tau_p.model=" + value}});
+        } else {
+            plan.push_back({v.variant, parameter, {v.variant}});
+        }
+    }
+    return plan;
+}
+
+std::string variantSlug(const std::string& name) {
+    std::string slug = name;
+    std::replace_if(slug.begin(), slug.end(), [](char ch) { return !std::isalnum(static_cast<unsigned char>(ch)) && ch != '.'; }, '_');
+    return slug;
+}
+
+}  // namespace gc
