@@ -3,6 +3,7 @@
 #include "core/Errors.hpp"
 #include "core/Process.hpp"
 #include "core/RunState.hpp"
+#include "core/Table.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -72,10 +73,22 @@ private:
         summary_.failures.push_back(fmt::format("{}: {}", c.string(), reason));
     }
 
+    // blockMesh and setFields once; decomposePar once per rank count (a
+    // simple split along x, as the packaged scotch and metis are dummies).
     bool mesh(const fs::path& c) {
-        if (fs::exists(c / "constant/polyMesh/owner")) return true;
-        std::vector<std::vector<std::string>> steps{{"blockMesh"}};
-        if (fs::exists(c / "system/setFieldsDict")) steps.push_back({"setFields"});
+        std::vector<std::vector<std::string>> steps;
+        if (!fs::exists(c / "constant/polyMesh/owner")) {
+            steps.push_back({"blockMesh"});
+            if (fs::exists(c / "system/setFieldsDict")) steps.push_back({"setFields"});
+        }
+        if (options_.ranks > 1 && !fs::exists(c / fmt::format("processor{}", options_.ranks - 1))) {
+            writeFileAtomically(c / "system/decomposeParDict",
+                                fmt::format("FoamFile {{ version 2.0; format ascii; class dictionary; "
+                                            "object decomposeParDict; }}\nnumberOfSubdomains {0};\n"
+                                            "method simple;\ncoeffs {{ n ({0} 1 1); }}\n",
+                                            options_.ranks));
+            steps.push_back({"decomposePar", "-force"});
+        }
         for (const auto& step : steps) {
             if (runProcess(step, c, c / kLog).exitCode != 0) {
                 recordFailure(c, readRunState(c), step.front() + " failed");
@@ -108,7 +121,13 @@ private:
         if (!mesh(c)) return;
         say(fmt::format("{}: {}", name, state.status == RunStatus::Running ? "resuming" : "starting"));
         const auto start = std::chrono::steady_clock::now();
-        const int pid = startProcess({options_.solver}, c, c / kLog);
+        const std::vector<std::string> command =
+            options_.ranks > 1
+                ? std::vector<std::string>{"mpirun", "--allow-run-as-root", "-np",
+                                           std::to_string(options_.ranks), "-x", "WM_PROJECT_DIR",
+                                           options_.solver, "-parallel"}
+                : std::vector<std::string>{options_.solver};
+        const int pid = startProcess(command, c, c / kLog);
         {
             std::lock_guard<std::mutex> lock(mutex_);
             running_[c] = pid;

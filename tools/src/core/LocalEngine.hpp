@@ -14,6 +14,7 @@ namespace gc {
 
 struct RunOptions {
     int jobs = 1;
+    int ranks = 1;  // MPI ranks per run (decomposePar, mpirun -np ranks ... -parallel)
     bool retryFailed = false;
     double progressSeconds = 10;
     std::string solver = defaultSolver();

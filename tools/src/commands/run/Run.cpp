@@ -13,7 +13,8 @@
 namespace gc::cli {
 
 int runCommand(const Args& args, Context& ctx) {
-    const std::string usage = "collapse run CASE_DIR... [--jobs N] [--retry-failed] [--progress SECONDS]";
+    const std::string usage =
+        "collapse run CASE_DIR... [--jobs N] [--ranks R] [--retry-failed] [--progress SECONDS]";
     std::vector<std::string> cases;
     RunOptions options;
     options.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -21,6 +22,7 @@ int runCommand(const Args& args, Context& ctx) {
     desc.add_options()
         ("case", po::value(&cases)->required()->multitoken(), "case directories (from collapse generate)")
         ("jobs,j", po::value(&options.jobs)->default_value(options.jobs), "runs at a time (default: the cores of this machine)")
+        ("ranks", po::value(&options.ranks)->default_value(options.ranks), "MPI ranks per run (decomposePar + mpirun)")
         ("retry-failed", "run again the cases that failed before")
         ("progress", po::value(&options.progressSeconds)->default_value(options.progressSeconds), "seconds between progress lines");
     po::positional_options_description positional;
@@ -29,6 +31,7 @@ int runCommand(const Args& args, Context& ctx) {
     if (!vm) return 0;
     options.retryFailed = vm->count("retry-failed") > 0;
     requireInRange(options.jobs >= 1, "--jobs", options.jobs, ">= 1");
+    requireInRange(options.ranks >= 1, "--ranks", options.ranks, ">= 1");
     requireInRange(options.progressSeconds > 0, "--progress", options.progressSeconds, "> 0");
 
     InterruptGuard guard;
