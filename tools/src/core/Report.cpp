@@ -143,8 +143,9 @@ std::string checksMarkdown(const std::vector<Check>& checks) {
     return md;
 }
 
-// Minimal Markdown-to-HTML for what this report writes: headings, tables, images, paragraphs.
-std::string toHtml(const std::string& md) {
+}  // namespace
+
+std::string markdownToHtml(const std::string& md) {
     std::istringstream lines(md);
     std::string html =
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>granular-collapse report</title>\n"
@@ -183,8 +184,6 @@ std::string toHtml(const std::string& md) {
     return html + "</body></html>\n";
 }
 
-}  // namespace
-
 void writeReport(const std::vector<ReportedRun>& runs,
                  const std::vector<MeasuredSeries>& experiments, const fs::path& outDir) {
     fs::create_directories(outDir);
@@ -200,7 +199,7 @@ void writeReport(const std::vector<ReportedRun>& runs,
         }
     }
     writeFileAtomically(outDir / "report.md", md);
-    writeFileAtomically(outDir / "report.html", toHtml(md));
+    writeFileAtomically(outDir / "report.html", markdownToHtml(md));
 }
 
 }  // namespace gc

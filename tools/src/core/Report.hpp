@@ -22,6 +22,10 @@ struct ReportedRun {
     std::vector<Check> checks;
 };
 
+// The subset of Markdown these reports use (headings, tables, images,
+// paragraphs) as a standalone HTML page.
+std::string markdownToHtml(const std::string& markdown);
+
 // Writes <outDir>/report.md, report.html and the figures (PNG, with their
 // CSV data and gnuplot scripts) for every run.
 void writeReport(const std::vector<ReportedRun>& runs,

@@ -10,6 +10,7 @@
 #include "core/Errors.hpp"
 #include "core/Gnuplot.hpp"
 #include "core/LocalEngine.hpp"
+#include "core/Report.hpp"
 #include "core/RunResults.hpp"
 #include "core/RunState.hpp"
 #include "core/Sensitivity.hpp"
@@ -154,6 +155,7 @@ int sensitivityCampaign(const Args& args, Context& ctx) {
     md += fmt::format("\n![L over each parameter's range]({}.png)\n", name);
     tornado(outcomes, out, name);
     writeFileAtomically(fs::path(out) / (name + ".md"), md);
+    writeFileAtomically(fs::path(out) / (name + ".html"), markdownToHtml(md));
     fmt::print(ctx.out, "{}\nwrote {}\n", md, (fs::path(out) / (name + ".md")).string());
     if (summary.failed > 0) {
         throw Failure(fmt::format("{} of {} runs failed (their rows show -)", summary.failed, runs.size()));
