@@ -222,6 +222,10 @@ std::string readTail(const fs::path& p, std::size_t bytes) {
 
 }  // namespace
 
+int RunOptions::defaultJobs() {
+    return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 std::string RunOptions::defaultSolver() {
 #ifdef GC_SOLVER_DEFAULT
     if (fs::exists(GC_SOLVER_DEFAULT)) return GC_SOLVER_DEFAULT;

@@ -13,7 +13,7 @@
 namespace gc {
 
 struct RunOptions {
-    int jobs = 1;
+    int jobs = defaultJobs();  // one run per core
     int ranks = 1;  // MPI ranks per run (decomposePar, mpirun -np ranks ... -parallel)
     bool retryFailed = false;
     double progressSeconds = 10;
@@ -21,6 +21,7 @@ struct RunOptions {
 
     // The solver built with this tool, else granularTwoPhaseFoam from PATH.
     static std::string defaultSolver();
+    static int defaultJobs();
 };
 
 struct RunSummary {

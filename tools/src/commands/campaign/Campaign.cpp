@@ -16,7 +16,6 @@
 #include <fmt/ostream.h>
 #include <fmt/ranges.h>
 
-#include <thread>
 
 namespace gc::cli {
 
@@ -44,30 +43,27 @@ int validateCampaign(const Args& args, Context& ctx) {
     const std::string usage =
         "collapse campaign validate --out DIR --experiments DIR [--cell-size M] "
         "[--dense-cell-size M] [--jobs N] [--cases DIR] [--reference-data DIR]";
-    std::string out, experiments, cases = GC_CASES_DEFAULT, referenceData = GC_REFERENCE_DATA_DEFAULT;
+    std::string out, experiments;
     double looseCell = 0.002, denseCell = 0.005;
-    RunOptions options;
-    options.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    CampaignOptions common;
     po::options_description desc("options");
     desc.add_options()
         ("out", po::value(&out)->required(), "campaign folder (runs/, validation-*.txt, report/); a rerun resumes it")
         ("experiments", po::value(&experiments)->required(), "folder of the digitized Rondon et al. (2011) files")
-        ("cell-size", po::value(&looseCell)->default_value(looseCell), "grid of Case 2 [m]; the paper's is 0.001")
-        ("dense-cell-size", po::value(&denseCell)->default_value(denseCell), "grid of Case 3 [m] (it diverges at 0.002, docs/numerics.md)")
-        ("jobs,j", po::value(&options.jobs)->default_value(options.jobs), "runs at a time")
-        ("cases", po::value(&cases)->default_value(cases), "folder of the case specs")
-        ("reference-data", po::value(&referenceData)->default_value(referenceData), "the project's reference-data folder");
+        ("cell-size", po::value(&looseCell)->default_value(looseCell, "0.002"), "grid of Case 2 [m]; the paper's is 0.001")
+        ("dense-cell-size", po::value(&denseCell)->default_value(denseCell, "0.005"), "grid of Case 3 [m] (it diverges at 0.002, docs/numerics.md)");
+    addCampaignOptions(desc, common);
     const auto vm = parseOptions(desc, args, usage, ctx);
     if (!vm) return 0;
 
     // Everything that can be wrong in the input is checked before any run starts.
-    const auto paper = loadPaperValues(fs::path(referenceData) / "lee-huang-paper.csv");
-    const auto measured = loadExperiments(experiments, fs::path(referenceData) / "rondon2011.ini");
+    const auto paper = loadPaperValues(fs::path(common.referenceData) / "lee-huang-paper.csv");
+    const auto measured = loadExperiments(experiments, fs::path(common.referenceData) / "rondon2011.ini");
     const std::vector<CampaignCase> plan{{"case2-loose", "loose", looseCell},
                                          {"case3-dense", "dense", denseCell}};
     std::vector<fs::path> runDirs;
     for (const auto& c : plan) {
-        const auto spec = readCaseSpec(fs::path(cases) / (c.spec + ".ini"),
+        const auto spec = readCaseSpec(fs::path(common.cases) / (c.spec + ".ini"),
                                        {fmt::format("mesh.cell_size={:.17g}", c.cellSize)});
         runDirs.push_back(fs::path(out) / "runs" / c.spec);
         fs::create_directories(runDirs.back().parent_path());
@@ -75,7 +71,7 @@ int validateCampaign(const Args& args, Context& ctx) {
     }
 
     InterruptGuard guard;
-    const RunSummary summary = runCases(runDirs, options, ctx.out, InterruptGuard::requested());
+    const RunSummary summary = runCases(runDirs, common.run, ctx.out, InterruptGuard::requested());
     if (summary.interrupted > 0 || InterruptGuard::requested()) return static_cast<int>(ExitCode::Interrupted);
 
     std::vector<ReportedRun> reported;
@@ -101,6 +97,13 @@ int validateCampaign(const Args& args, Context& ctx) {
 }
 
 }  // namespace
+
+void addCampaignOptions(po::options_description& desc, CampaignOptions& o) {
+    desc.add_options()
+        ("jobs,j", po::value(&o.run.jobs)->default_value(o.run.jobs), "runs at a time")
+        ("cases", po::value(&o.cases)->default_value(o.cases), "folder of the case specs")
+        ("reference-data", po::value(&o.referenceData)->default_value(o.referenceData), "the project's reference-data folder");
+}
 
 int campaign(const Args& args, Context& ctx) {
     static const std::vector<Command> table = {

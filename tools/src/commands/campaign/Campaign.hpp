@@ -1,6 +1,10 @@
 #pragma once
 
 #include "cli/Command.hpp"
+#include "cli/Options.hpp"
+#include "core/LocalEngine.hpp"
+
+#include <string>
 
 namespace gc::cli {
 
@@ -9,5 +13,15 @@ int campaign(const Args& args, Context& ctx);
 
 // `collapse campaign sensitivity --out DIR --packing loose|dense [options]`
 int sensitivityCampaign(const Args& args, Context& ctx);
+
+// What every campaign takes besides its own options.
+struct CampaignOptions {
+    std::string cases = GC_CASES_DEFAULT;
+    std::string referenceData = GC_REFERENCE_DATA_DEFAULT;
+    RunOptions run;
+};
+
+// --jobs, --cases, --reference-data
+void addCampaignOptions(po::options_description& desc, CampaignOptions& options);
 
 }  // namespace gc::cli

@@ -23,7 +23,6 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <thread>
 
 namespace gc::cli {
 
@@ -104,22 +103,19 @@ void tornado(const std::vector<Outcome>& outcomes, const fs::path& dir, const st
 int sensitivityCampaign(const Args& args, Context& ctx) {
     const std::string usage =
         "collapse campaign sensitivity --out DIR --packing loose|dense [--cell-size M] [--jobs N]";
-    std::string out, packing, cases = GC_CASES_DEFAULT, referenceData = GC_REFERENCE_DATA_DEFAULT;
+    std::string out, packing;
     double cellSize = 0.005;
-    RunOptions options;
-    options.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    CampaignOptions common;
     po::options_description desc("options");
     desc.add_options()
         ("out", po::value(&out)->required(), "campaign folder; a rerun resumes it")
         ("packing", po::value(&packing)->required(), "loose (Table 3, t = 0.66 s) or dense (Table 4, t = 9 s)")
-        ("cell-size", po::value(&cellSize)->default_value(cellSize), "grid [m]")
-        ("jobs,j", po::value(&options.jobs)->default_value(options.jobs), "runs at a time")
-        ("cases", po::value(&cases)->default_value(cases), "folder of the case specs")
-        ("reference-data", po::value(&referenceData)->default_value(referenceData), "the project's reference-data folder");
+        ("cell-size", po::value(&cellSize)->default_value(cellSize, "0.005"), "grid [m]");
+    addCampaignOptions(desc, common);
     const auto vm = parseOptions(desc, args, usage, ctx);
     if (!vm) return 0;
 
-    const auto paper = loadPaperValues(fs::path(referenceData) / "lee-huang-paper.csv");
+    const auto paper = loadPaperValues(fs::path(common.referenceData) / "lee-huang-paper.csv");
     std::vector<std::string> skipped;
     std::vector<Variant> plan = sensitivityPlan(paper, packing, skipped);
     plan.insert(plan.begin(), Variant{"base", "base", {}});
@@ -133,10 +129,10 @@ int sensitivityCampaign(const Args& args, Context& ctx) {
         overrides.push_back(fmt::format("time.end={:g}", t));
         runs.push_back(fs::path(out) / "runs" / variantSlug(v.name));
         fs::create_directories(runs.back().parent_path());
-        writeCase(readCaseSpec(fs::path(cases) / spec, overrides), runs.back());
+        writeCase(readCaseSpec(fs::path(common.cases) / spec, overrides), runs.back());
     }
     InterruptGuard guard;
-    const RunSummary summary = runCases(runs, options, ctx.out, InterruptGuard::requested());
+    const RunSummary summary = runCases(runs, common.run, ctx.out, InterruptGuard::requested());
     if (summary.interrupted > 0 || InterruptGuard::requested()) return static_cast<int>(ExitCode::Interrupted);
 
     const std::string table = loose ? "table3" : "table4";

@@ -8,7 +8,6 @@
 #include <fmt/ostream.h>
 #include <fmt/ranges.h>
 
-#include <thread>
 
 namespace gc::cli {
 
@@ -17,7 +16,6 @@ int runCommand(const Args& args, Context& ctx) {
         "collapse run CASE_DIR... [--jobs N] [--ranks R] [--retry-failed] [--progress SECONDS]";
     std::vector<std::string> cases;
     RunOptions options;
-    options.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     po::options_description desc("options");
     desc.add_options()
         ("case", po::value(&cases)->required()->multitoken(), "case directories (from collapse generate)")
