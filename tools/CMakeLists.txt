@@ -3,6 +3,7 @@
 add_library(gc_pipeline STATIC
     src/cli/Command.cpp
     src/cli/Commands.cpp
+    src/cli/EngineOptions.cpp
     src/cli/Interrupt.cpp
     src/cli/Options.cpp
     src/commands/campaign/Campaign.cpp
@@ -19,6 +20,7 @@ add_library(gc_pipeline STATIC
     src/commands/validate/Validate.cpp
     src/core/CaseSpec.cpp
     src/core/CaseWriter.cpp
+    src/core/Engine.cpp
     src/core/ClosureSeries.cpp
     src/core/Comparison.cpp
     src/core/Extraction.cpp
@@ -33,6 +35,8 @@ add_library(gc_pipeline STATIC
     src/core/RunResults.cpp
     src/core/RunState.cpp
     src/core/Sensitivity.cpp
+    src/core/Slurm.cpp
+    src/core/SlurmEngine.cpp
     src/core/Suggest.cpp
     src/core/Table.cpp
     src/core/Validation.cpp)

@@ -72,3 +72,11 @@ set_tests_properties(openfoam.run.localEngine PROPERTIES ENVIRONMENT "${GC_SOLVE
 add_test(NAME openfoam.campaign.validateEndToEnd
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh ${GC_REFERENCE_DATA_DIR} ${GC_TEST_CASES})
 set_tests_properties(openfoam.campaign.validateEndToEnd PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)
+
+# The SLURM engine against a real single-node SLURM the test starts itself
+# (skipped, exit 77, only where SLURM is not installed or not root).
+add_test(NAME openfoam.run.slurmEngine
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_engine_test.sh
+        ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_TEST_CASES})
+set_tests_properties(openfoam.run.slurmEngine PROPERTIES
+    ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2 SKIP_RETURN_CODE 77)

@@ -24,8 +24,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kLog = "log.solver";
-
 class Pool {
 public:
     Pool(const std::vector<fs::path>& cases, const RunOptions& o, std::ostream& out,
@@ -65,16 +63,15 @@ private:
         state.pid = 0;
         state.message = reason;
         writeRunState(c, state);
-        const std::string tail = tailOfFile(c / kLog, 15);
+        const std::string tail = tailOfFile(c / kSolverLog, 15);
         say(fmt::format("{}: FAILED: {}\n--- tail of {} ---\n{}---", c.filename().string(), reason,
-                        (c / kLog).string(), tail));
+                        (c / kSolverLog).string(), tail));
         std::lock_guard<std::mutex> lock(mutex_);
         ++summary_.failed;
         summary_.failures.push_back(fmt::format("{}: {}", c.string(), reason));
     }
 
-    // blockMesh and setFields once; decomposePar once per rank count (a
-    // simple split along x, as the packaged scotch and metis are dummies).
+    // blockMesh and setFields once; decomposePar once per rank count.
     bool mesh(const fs::path& c) {
         std::vector<std::vector<std::string>> steps;
         if (!fs::exists(c / "constant/polyMesh/owner")) {
@@ -82,15 +79,11 @@ private:
             if (fs::exists(c / "system/setFieldsDict")) steps.push_back({"setFields"});
         }
         if (options_.ranks > 1 && !fs::exists(c / fmt::format("processor{}", options_.ranks - 1))) {
-            writeFileAtomically(c / "system/decomposeParDict",
-                                fmt::format("FoamFile {{ version 2.0; format ascii; class dictionary; "
-                                            "object decomposeParDict; }}\nnumberOfSubdomains {0};\n"
-                                            "method simple;\ncoeffs {{ n ({0} 1 1); }}\n",
-                                            options_.ranks));
+            writeDecomposeParDict(c, options_.ranks);
             steps.push_back({"decomposePar", "-force"});
         }
         for (const auto& step : steps) {
-            if (runProcess(step, c, c / kLog).exitCode != 0) {
+            if (runProcess(step, c, c / kSolverLog).exitCode != 0) {
                 recordFailure(c, readRunState(c), step.front() + " failed");
                 return false;
             }
@@ -114,6 +107,12 @@ private:
             summary_.failures.push_back(fmt::format("{}: {}", c.string(), state.message));
             return;
         }
+        if (!state.job.empty() && state.status != RunStatus::Failed) {
+            say(fmt::format("{}: submitted to SLURM as job {}; follow it with --engine slurm "
+                            "(or delete {} to run it here)",
+                            name, state.job, (c / "run-state").string()));
+            return;
+        }
         if (state.status == RunStatus::Running && !isStale(state)) {
             say(fmt::format("{}: running in another process (pid {}); left alone", name, state.pid));
             return;
@@ -127,13 +126,14 @@ private:
                                            std::to_string(options_.ranks), "-x", "WM_PROJECT_DIR",
                                            options_.solver, "-parallel"}
                 : std::vector<std::string>{options_.solver};
-        const int pid = startProcess(command, c, c / kLog);
+        const int pid = startProcess(command, c, c / kSolverLog);
         {
             std::lock_guard<std::mutex> lock(mutex_);
             running_[c] = pid;
         }
         state.status = RunStatus::Running;
         state.pid = pid;
+        state.job.clear();
         writeRunState(c, state);
         const int exitCode = waitProcess(pid).exitCode;
         {
@@ -199,59 +199,10 @@ private:
     RunSummary summary_;
 };
 
-std::string lastValueAfter(const std::string& text, const std::string& key) {
-    const auto at = text.rfind(key);
-    if (at == std::string::npos) return "?";
-    std::istringstream is(text.substr(at + key.size()));
-    std::string value;
-    is >> value;
-    if (!value.empty() && value.back() == ';') value.pop_back();
-    return value;
-}
-
-std::string readTail(const fs::path& p, std::size_t bytes) {
-    std::ifstream is(p, std::ios::binary);
-    if (!is) return {};
-    is.seekg(0, std::ios::end);
-    const auto size = static_cast<std::size_t>(is.tellg());
-    is.seekg(static_cast<std::streamoff>(size > bytes ? size - bytes : 0));
-    std::ostringstream ss;
-    ss << is.rdbuf();
-    return ss.str();
-}
-
 }  // namespace
 
-int RunOptions::defaultJobs() {
-    return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-std::string RunOptions::defaultSolver() {
-#ifdef GC_SOLVER_DEFAULT
-    if (fs::exists(GC_SOLVER_DEFAULT)) return GC_SOLVER_DEFAULT;
-#endif
-    return "granularTwoPhaseFoam";
-}
-
-std::string progressLine(const fs::path& caseDir) {
-    const std::string log = readTail(caseDir / kLog, 8192);
-    const std::string control = readTail(caseDir / "system/controlDict", 1 << 16);
-    return fmt::format("t = {} / {} s, deltaT = {} s, ETA {} s", lastValueAfter(log, "\nTime = "),
-                       lastValueAfter(control, "\nendTime"), lastValueAfter(log, "\ndeltaT = "),
-                       lastValueAfter(log, "ETA = "));
-}
-
-RunSummary runCases(const std::vector<fs::path>& cases, const RunOptions& options,
-                    std::ostream& out, const std::atomic<bool>& stop) {
-    for (const auto& c : cases) {
-        if (!fs::exists(c / "system/controlDict")) {
-            throw InputError(fmt::format("{} is not a case directory (no system/controlDict); "
-                                         "make one with collapse generate",
-                                         c.string()));
-        }
-    }
-    // Debian's OpenFOAM needs this one variable (docs/openfoam-on-debian.md).
-    ::setenv("WM_PROJECT_DIR", "/usr/share/openfoam", 0);
+RunSummary runCasesLocally(const std::vector<fs::path>& cases, const RunOptions& options,
+                           std::ostream& out, const std::atomic<bool>& stop) {
     Pool pool(cases, options, out, stop);
     return pool.run();
 }

@@ -19,6 +19,14 @@ namespace gc {
 
 namespace {
 
+[[noreturn]] void execArgv(const std::vector<std::string>& argv) {
+    std::vector<char*> cargv;
+    for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
+    cargv.push_back(nullptr);
+    ::execvp(cargv[0], cargv.data());
+    _exit(127);
+}
+
 [[noreturn]] void execInChild(const std::vector<std::string>& argv,
                               const std::filesystem::path& cwd, const std::filesystem::path& log) {
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
@@ -26,11 +34,7 @@ namespace {
     ::dup2(fd, STDOUT_FILENO);
     ::dup2(fd, STDERR_FILENO);
     ::close(fd);
-    std::vector<char*> cargv;
-    for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
-    cargv.push_back(nullptr);
-    ::execvp(cargv[0], cargv.data());
-    _exit(127);
+    execArgv(argv);
 }
 
 }  // namespace
@@ -61,6 +65,34 @@ ProcessResult waitProcess(int pid) {
 ProcessResult runProcess(const std::vector<std::string>& argv, const std::filesystem::path& cwd,
                          const std::filesystem::path& log) {
     return waitProcess(startProcess(argv, cwd, log));
+}
+
+CapturedOutput captureProcess(const std::vector<std::string>& argv) {
+    if (argv.empty()) throw std::logic_error("captureProcess: empty argv");
+    if (!programAvailable(argv[0])) {
+        throw Failure(fmt::format("program '{}' not found in PATH", argv[0]));
+    }
+    int fds[2];
+    if (::pipe(fds) != 0) throw Failure(fmt::format("cannot start {}: no pipe", argv[0]));
+    const pid_t pid = ::fork();
+    if (pid < 0) throw Failure(fmt::format("cannot start {}: {}", argv[0], std::strerror(errno)));
+    if (pid == 0) {
+        ::dup2(fds[1], STDOUT_FILENO);
+        ::dup2(fds[1], STDERR_FILENO);
+        ::close(fds[0]);
+        ::close(fds[1]);
+        execArgv(argv);
+    }
+    ::close(fds[1]);
+    CapturedOutput captured;
+    char buffer[4096];
+    for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) != 0;) {
+        if (n > 0) captured.output.append(buffer, static_cast<std::size_t>(n));
+        else if (errno != EINTR) break;
+    }
+    ::close(fds[0]);
+    captured.exitCode = waitProcess(pid).exitCode;
+    return captured;
 }
 
 bool programAvailable(const std::string& program) {

@@ -24,6 +24,14 @@ ProcessResult waitProcess(int pid);
 ProcessResult runProcess(const std::vector<std::string>& argv, const std::filesystem::path& cwd,
                          const std::filesystem::path& log);
 
+// Runs argv (looked up in PATH) in the current directory and returns its
+// exit status with what it printed (stdout and stderr together).
+struct CapturedOutput {
+    int exitCode = -1;
+    std::string output;
+};
+CapturedOutput captureProcess(const std::vector<std::string>& argv);
+
 // True when `program` is found in PATH (or is an executable path).
 bool programAvailable(const std::string& program);
 

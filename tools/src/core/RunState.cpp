@@ -51,6 +51,7 @@ RunState readRunState(const std::filesystem::path& caseDir) {
     state.exitCode = values.count("exit_code") ? std::stoi(values["exit_code"]) : 0;
     state.wallSeconds = values.count("wall_seconds") ? std::stod(values["wall_seconds"]) : 0;
     state.message = values["message"];
+    state.job = values["job"];
     return state;
 }
 
@@ -60,13 +61,13 @@ void writeRunState(const std::filesystem::path& caseDir, const RunState& state) 
         if (ch == '\n') ch = ' ';
     }
     writeFileAtomically(caseDir / kFile,
-                        fmt::format("status={}\npid={}\nexit_code={}\nwall_seconds={:.3f}\nmessage={}\n",
+                        fmt::format("status={}\npid={}\nexit_code={}\nwall_seconds={:.3f}\nmessage={}\njob={}\n",
                                     toString(state.status), state.pid, state.exitCode,
-                                    state.wallSeconds, message));
+                                    state.wallSeconds, message, state.job));
 }
 
 bool isStale(const RunState& state) {
-    if (state.status != RunStatus::Running) return false;
+    if (state.status != RunStatus::Running || !state.job.empty()) return false;
     if (state.pid <= 0 || (::kill(state.pid, 0) != 0 && errno == ESRCH)) return true;
     // A killed campaign's solver can linger as a zombie that nobody reaps:
     // the third field of /proc/<pid>/stat is its state, Z for a zombie.

@@ -19,12 +19,13 @@ struct RunState {
     int exitCode = 0;       // of the solver, once finished
     double wallSeconds = 0; // of the last attempt
     std::string message;    // why it failed
+    std::string job;        // SLURM array task ("<job>_<index>") that runs it, if any
 };
 
 RunState readRunState(const std::filesystem::path& caseDir);
 void writeRunState(const std::filesystem::path& caseDir, const RunState& state);
 
-// Running, but its process no longer exists (or is a zombie).
+// Running locally, but its process no longer exists (or is a zombie).
 bool isStale(const RunState& state);
 
 }  // namespace gc

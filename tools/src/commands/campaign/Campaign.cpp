@@ -8,7 +8,6 @@
 #include "core/CaseWriter.hpp"
 #include "core/Errors.hpp"
 #include "core/Extraction.hpp"
-#include "core/LocalEngine.hpp"
 #include "core/Report.hpp"
 #include "core/RunState.hpp"
 #include "core/Table.hpp"
@@ -55,6 +54,7 @@ int validateCampaign(const Args& args, Context& ctx) {
     addCampaignOptions(desc, common);
     const auto vm = parseOptions(desc, args, usage, ctx);
     if (!vm) return 0;
+    const RunOptions runOptions = common.engine.resolve(*vm);
 
     // Everything that can be wrong in the input is checked before any run starts.
     const auto paper = loadPaperValues(fs::path(common.referenceData) / "lee-huang-paper.csv");
@@ -71,7 +71,7 @@ int validateCampaign(const Args& args, Context& ctx) {
     }
 
     InterruptGuard guard;
-    const RunSummary summary = runCases(runDirs, common.run, ctx.out, InterruptGuard::requested());
+    const RunSummary summary = runCases(runDirs, runOptions, ctx.out, InterruptGuard::requested());
     if (summary.interrupted > 0 || InterruptGuard::requested()) return static_cast<int>(ExitCode::Interrupted);
 
     std::vector<ReportedRun> reported;
@@ -100,9 +100,9 @@ int validateCampaign(const Args& args, Context& ctx) {
 
 void addCampaignOptions(po::options_description& desc, CampaignOptions& o) {
     desc.add_options()
-        ("jobs,j", po::value(&o.run.jobs)->default_value(o.run.jobs), "runs at a time")
         ("cases", po::value(&o.cases)->default_value(o.cases), "folder of the case specs")
         ("reference-data", po::value(&o.referenceData)->default_value(o.referenceData), "the project's reference-data folder");
+    o.engine.addTo(desc);
 }
 
 int campaign(const Args& args, Context& ctx) {

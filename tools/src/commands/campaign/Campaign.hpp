@@ -2,7 +2,7 @@
 
 #include "cli/Command.hpp"
 #include "cli/Options.hpp"
-#include "core/LocalEngine.hpp"
+#include "cli/EngineOptions.hpp"
 
 #include <string>
 
@@ -18,10 +18,10 @@ int sensitivityCampaign(const Args& args, Context& ctx);
 struct CampaignOptions {
     std::string cases = GC_CASES_DEFAULT;
     std::string referenceData = GC_REFERENCE_DATA_DEFAULT;
-    RunOptions run;
+    EngineOptions engine;  // resolve() after parsing
 };
 
-// --jobs, --cases, --reference-data
+// --cases, --reference-data and the engine options of `collapse run`
 void addCampaignOptions(po::options_description& desc, CampaignOptions& options);
 
 }  // namespace gc::cli

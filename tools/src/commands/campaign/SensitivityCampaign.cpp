@@ -9,7 +9,6 @@
 #include "core/Comparison.hpp"
 #include "core/Errors.hpp"
 #include "core/Gnuplot.hpp"
-#include "core/LocalEngine.hpp"
 #include "core/Report.hpp"
 #include "core/RunResults.hpp"
 #include "core/RunState.hpp"
@@ -114,6 +113,7 @@ int sensitivityCampaign(const Args& args, Context& ctx) {
     addCampaignOptions(desc, common);
     const auto vm = parseOptions(desc, args, usage, ctx);
     if (!vm) return 0;
+    const RunOptions runOptions = common.engine.resolve(*vm);
 
     const auto paper = loadPaperValues(fs::path(common.referenceData) / "lee-huang-paper.csv");
     std::vector<std::string> skipped;
@@ -132,7 +132,7 @@ int sensitivityCampaign(const Args& args, Context& ctx) {
         writeCase(readCaseSpec(fs::path(common.cases) / spec, overrides), runs.back());
     }
     InterruptGuard guard;
-    const RunSummary summary = runCases(runs, common.run, ctx.out, InterruptGuard::requested());
+    const RunSummary summary = runCases(runs, runOptions, ctx.out, InterruptGuard::requested());
     if (summary.interrupted > 0 || InterruptGuard::requested()) return static_cast<int>(ExitCode::Interrupted);
 
     const std::string table = loose ? "table3" : "table4";

@@ -1,0 +1,91 @@
+#include "core/Engine.hpp"
+
+#include "core/Errors.hpp"
+#include "core/LocalEngine.hpp"
+#include "core/SlurmEngine.hpp"
+#include "core/Table.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace gc {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lastValueAfter(const std::string& text, const std::string& key) {
+    const auto at = text.rfind(key);
+    if (at == std::string::npos) return "?";
+    std::istringstream is(text.substr(at + key.size()));
+    std::string value;
+    is >> value;
+    if (!value.empty() && value.back() == ';') value.pop_back();
+    return value;
+}
+
+std::string readTail(const fs::path& p, std::size_t bytes) {
+    std::ifstream is(p, std::ios::binary);
+    if (!is) return {};
+    is.seekg(0, std::ios::end);
+    const auto size = static_cast<std::size_t>(is.tellg());
+    is.seekg(static_cast<std::streamoff>(size > bytes ? size - bytes : 0));
+    std::ostringstream ss;
+    ss << is.rdbuf();
+    return ss.str();
+}
+
+}  // namespace
+
+int RunOptions::defaultJobs() {
+    return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+std::string RunOptions::defaultSolver() {
+#ifdef GC_SOLVER_DEFAULT
+    if (fs::exists(GC_SOLVER_DEFAULT)) return GC_SOLVER_DEFAULT;
+#endif
+    return "granularTwoPhaseFoam";
+}
+
+std::string progressLine(const fs::path& caseDir) {
+    const std::string log = readTail(caseDir / kSolverLog, 8192);
+    const std::string control = readTail(caseDir / "system/controlDict", 1 << 16);
+    return fmt::format("t = {} / {} s, deltaT = {} s, ETA {} s", lastValueAfter(log, "\nTime = "),
+                       lastValueAfter(control, "\nendTime"), lastValueAfter(log, "\ndeltaT = "),
+                       lastValueAfter(log, "ETA = "));
+}
+
+void writeDecomposeParDict(const fs::path& caseDir, int ranks) {
+    writeFileAtomically(caseDir / "system/decomposeParDict",
+                        fmt::format("FoamFile {{ version 2.0; format ascii; class dictionary; "
+                                    "object decomposeParDict; }}\nnumberOfSubdomains {0};\n"
+                                    "method simple;\ncoeffs {{ n ({0} 1 1); }}\n",
+                                    ranks));
+}
+
+void requireCaseDirectories(const std::vector<fs::path>& cases) {
+    for (const auto& c : cases) {
+        if (!fs::exists(c / "system/controlDict")) {
+            throw InputError(fmt::format("{} is not a case directory (no system/controlDict); "
+                                         "make one with collapse generate",
+                                         c.string()));
+        }
+    }
+}
+
+RunSummary runCases(const std::vector<fs::path>& cases, const RunOptions& options,
+                    std::ostream& out, const std::atomic<bool>& stop) {
+    requireCaseDirectories(cases);
+    // Debian's OpenFOAM needs this one variable (docs/openfoam-on-debian.md);
+    // sbatch passes it on to the jobs with the rest of the environment.
+    ::setenv("WM_PROJECT_DIR", "/usr/share/openfoam", 0);
+    return options.engine == EngineKind::Slurm ? runCasesOnSlurm(cases, options, out, stop)
+                                               : runCasesLocally(cases, options, out, stop);
+}
+
+}  // namespace gc
