@@ -6,6 +6,7 @@ add_library(gc_pipeline STATIC
     src/cli/EngineOptions.cpp
     src/cli/Interrupt.cpp
     src/cli/Options.cpp
+    src/commands/bench/Bench.cpp
     src/commands/campaign/Campaign.cpp
     src/commands/campaign/SensitivityCampaign.cpp
     src/commands/closures/Cr.cpp
@@ -18,9 +19,11 @@ add_library(gc_pipeline STATIC
     src/commands/report/Report.cpp
     src/commands/run/Run.cpp
     src/commands/validate/Validate.cpp
+    src/core/Benchmark.cpp
     src/core/CaseSpec.cpp
     src/core/CaseWriter.cpp
     src/core/Engine.cpp
+    src/core/EulerCase.cpp
     src/core/ClosureSeries.cpp
     src/core/Comparison.cpp
     src/core/Extraction.cpp

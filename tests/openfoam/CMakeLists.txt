@@ -80,3 +80,8 @@ add_test(NAME openfoam.run.slurmEngine
         ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_TEST_CASES})
 set_tests_properties(openfoam.run.slurmEngine PROPERTIES
     ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2 SKIP_RETURN_CODE 77)
+
+# collapse bench end to end on a tiny grid (no timing asserted).
+add_test(NAME openfoam.bench.bothSolversRun
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke_test.sh ${GC_TEST_CASES})
+set_tests_properties(openfoam.bench.bothSolversRun PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)

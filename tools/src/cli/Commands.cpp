@@ -1,5 +1,6 @@
 #include "cli/Commands.hpp"
 
+#include "commands/bench/Bench.hpp"
 #include "commands/campaign/Campaign.hpp"
 #include "commands/closures/ClosuresCommands.hpp"
 #include "commands/extract/Extract.hpp"
@@ -16,6 +17,7 @@ const std::vector<Command>& topLevelCommands() {
          [](const Args& args, Context& ctx) {
              return dispatch(closuresCommands(), "collapse closures", args, ctx);
          }},
+        {"bench", "time this solver against twoPhaseEulerFoam on the same case (run on purpose)", bench},
         {"campaign", "the validation campaign in one command (campaign validate)", campaign},
         {"generate", "write an OpenFOAM case directory from a case spec", generate},
         {"run", "run case directories locally, a few at a time, resumable", runCommand},

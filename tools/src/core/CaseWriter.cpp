@@ -13,11 +13,7 @@ namespace gc {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-const char* kSpecRecord = "case-spec.ini";
-
-std::string header(const CaseSpec& s, const char* cls, const char* object) {
+std::string foamHeader(const CaseSpec& s, const char* cls, const char* object) {
     return fmt::format(
         "/*--------------------------------*- C++ -*----------------------------------*\\\n"
         "  granular-collapse case '{}', written by `collapse generate`\n"
@@ -26,6 +22,39 @@ std::string header(const CaseSpec& s, const char* cls, const char* object) {
         "    object      {};\n}}\n\n",
         s.name, cls, object);
 }
+
+std::string blockMeshDict(const CaseSpec& s) {
+    const double L = s.geometry.tankLength, H = s.geometry.tankHeight, D = s.cellSize;
+    return foamHeader(s, "dictionary", "blockMeshDict") + fmt::format(
+        "// Tank {0:g} m x {1:g} m (2-D), cells of {2:g} m; the column is set by setFields.\n"
+        "vertices\n(\n    (0 0 0) ({0:.10g} 0 0) ({0:.10g} {1:.10g} 0) (0 {1:.10g} 0)\n"
+        "    (0 0 {2:.10g}) ({0:.10g} 0 {2:.10g}) ({0:.10g} {1:.10g} {2:.10g}) (0 {1:.10g} {2:.10g})\n);\n\n"
+        "blocks ( hex (0 1 2 3 4 5 6 7) ({3} {4} 1) simpleGrading (1 1 1) );\n\n"
+        "boundary\n(\n    bottom {{ type wall; faces ( (0 1 5 4) ); }}\n"
+        "    leftWall {{ type wall; faces ( (0 4 7 3) ); }}\n"
+        "    rightWall {{ type wall; faces ( (1 2 6 5) ); }}\n"
+        "    top {{ type wall; faces ( (3 7 6 2) ); }}\n"
+        "    frontAndBack {{ type empty; faces ( (0 3 2 1) (4 5 6 7) ); }}\n);\n",
+        L, H, D, s.cellsX(), s.cellsY());
+}
+
+std::string gravityField(const CaseSpec& s) {
+    return foamHeader(s, "uniformDimensionedVectorField", "g") +
+           fmt::format("dimensions      [0 1 -2 0 0 0 0];\nvalue           (0 {:.10g} 0);\n",
+                       -s.material.g);
+}
+
+std::string foamField(const CaseSpec& s, const char* cls, const char* name, const char* dims,
+                  const char* value, const std::string& patches) {
+    return foamHeader(s, cls, name) + fmt::format(
+        "dimensions      {};\ninternalField   uniform {};\nboundaryField\n{{\n{}"
+        "    frontAndBack {{ type empty; }}\n}}\n",
+        dims, value, patches);
+}
+
+namespace {
+
+const char* kSpecRecord = "case-spec.ini";
 
 // This build's library by absolute path (dlopen of a bare name searches only
 // LD_LIBRARY_PATH); the bare name when built without OpenFOAM.
@@ -39,7 +68,7 @@ std::string functionObjectsLibrary() {
 
 std::string controlDict(const CaseSpec& s) {
     const auto& t = s.time;
-    return header(s, "dictionary", "controlDict") + fmt::format(
+    return foamHeader(s, "dictionary", "controlDict") + fmt::format(
         "application     granularTwoPhaseFoam;\nstartFrom       latestTime;\nstartTime       0;\n"
         "stopAt          endTime;\nendTime         {:.10g};\ndeltaT          {:.10g};\n"
         "writeControl    adjustableRunTime;\nwriteInterval   {:.10g};\npurgeWrite      0;\n"
@@ -57,23 +86,8 @@ std::string controlDict(const CaseSpec& s) {
         fmt::join(s.bedProbes, " "));
 }
 
-std::string blockMeshDict(const CaseSpec& s) {
-    const double L = s.geometry.tankLength, H = s.geometry.tankHeight, D = s.cellSize;
-    return header(s, "dictionary", "blockMeshDict") + fmt::format(
-        "// Tank {0:g} m x {1:g} m (2-D), cells of {2:g} m; the column is set by setFields.\n"
-        "vertices\n(\n    (0 0 0) ({0:.10g} 0 0) ({0:.10g} {1:.10g} 0) (0 {1:.10g} 0)\n"
-        "    (0 0 {2:.10g}) ({0:.10g} 0 {2:.10g}) ({0:.10g} {1:.10g} {2:.10g}) (0 {1:.10g} {2:.10g})\n);\n\n"
-        "blocks ( hex (0 1 2 3 4 5 6 7) ({3} {4} 1) simpleGrading (1 1 1) );\n\n"
-        "boundary\n(\n    bottom {{ type wall; faces ( (0 1 5 4) ); }}\n"
-        "    leftWall {{ type wall; faces ( (0 4 7 3) ); }}\n"
-        "    rightWall {{ type wall; faces ( (1 2 6 5) ); }}\n"
-        "    top {{ type wall; faces ( (3 7 6 2) ); }}\n"
-        "    frontAndBack {{ type empty; faces ( (0 3 2 1) (4 5 6 7) ); }}\n);\n",
-        L, H, D, s.cellsX(), s.cellsY());
-}
-
 std::string setFieldsDict(const CaseSpec& s) {
-    return header(s, "dictionary", "setFieldsDict") + fmt::format(
+    return foamHeader(s, "dictionary", "setFieldsDict") + fmt::format(
         "defaultFieldValues ( volScalarFieldValue c 0 );\nregions\n(\n    boxToCell\n    {{\n"
         "        box (0 0 -1) ({:.10g} {:.10g} 1);\n"
         "        fieldValues ( volScalarFieldValue c {:.10g} );\n    }}\n);\n",
@@ -81,7 +95,7 @@ std::string setFieldsDict(const CaseSpec& s) {
 }
 
 std::string fvSchemes(const CaseSpec& s) {
-    return header(s, "dictionary", "fvSchemes") +
+    return foamHeader(s, "dictionary", "fvSchemes") +
            "ddtSchemes      { default Euler; }\ngradSchemes     { default Gauss linear; }\n"
            "divSchemes\n{\n    default         none;\n    div(phisNonElastic,c) Gauss upwind;\n"
            "    div(phis,Us)    Gauss upwind;\n    div(phif,Uf)    Gauss upwind;\n"
@@ -92,7 +106,7 @@ std::string fvSchemes(const CaseSpec& s) {
 }
 
 std::string fvSolution(const CaseSpec& s) {
-    return header(s, "dictionary", "fvSolution") + fmt::format(
+    return foamHeader(s, "dictionary", "fvSolution") + fmt::format(
         "solvers\n{{\n"
         "    \"c(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
         "    p_rgh {{ solver PCG; preconditioner DIC; tolerance 1e-8; relTol 0.01; }}\n"
@@ -103,12 +117,6 @@ std::string fvSolution(const CaseSpec& s) {
         "    p_rghRefPoint       ({:.10g} {:.10g} {:.10g});\n    p_rghRefValue       0;\n}}\n",
         static_cast<int>(s.time.outerCorrectors), s.geometry.tankLength - 0.5 * s.cellSize,
         s.geometry.tankHeight - 0.5 * s.cellSize, 0.5 * s.cellSize);
-}
-
-std::string gravity(const CaseSpec& s) {
-    return header(s, "uniformDimensionedVectorField", "g") +
-           fmt::format("dimensions      [0 1 -2 0 0 0 0];\nvalue           (0 {:.10g} 0);\n",
-                       -s.material.g);
 }
 
 std::string granularProperties(const CaseSpec& s) {
@@ -123,7 +131,7 @@ std::string granularProperties(const CaseSpec& s) {
         }
         throw std::logic_error("unnamed ResponseTimeModel");
     }();
-    return header(s, "dictionary", "granularProperties") + fmt::format(
+    return foamHeader(s, "dictionary", "granularProperties") + fmt::format(
         "rho_f   {:.10g};\nnu_f    {:.10g};\nrho_s   {:.10g};\nd       {:.10g};\n\n"
         "a {:.10g}; b {:.10g}; I_o {:.10g}; eta_1 {:.10g}; eta_2 {:.10g};\n"
         "c_o {:.10g}; c_c {:.10g}; c_rcp {:.10g}; K {:.10g}; chi {:.10g}; C_e3 {:.10g}; sigma_c {:.10g};\n\n"
@@ -133,14 +141,6 @@ std::string granularProperties(const CaseSpec& s) {
         s.material.rhoF, s.material.nuF, s.material.rhoS, s.material.d, m.a, m.b, m.I0, m.eta1,
         m.eta2, m.c0, m.cc, m.crcp, m.K, m.chi, m.Ce3, m.sigmaC, type, type, m.tauP.n, m.tauP.aE,
         m.tauP.bE, m.tauP.cm, r.DSmall, r.nuMax, r.cGap, r.cResidual);
-}
-
-std::string field(const CaseSpec& s, const char* cls, const char* name, const char* dims,
-                  const char* value, const std::string& patches) {
-    return header(s, cls, name) + fmt::format(
-        "dimensions      {};\ninternalField   uniform {};\nboundaryField\n{{\n{}"
-        "    frontAndBack {{ type empty; }}\n}}\n",
-        dims, value, patches);
 }
 
 }  // namespace
@@ -153,16 +153,16 @@ std::map<std::string, std::string> caseFiles(const CaseSpec& s) {
         {"system/setFieldsDict", setFieldsDict(s)},
         {"system/fvSchemes", fvSchemes(s)},
         {"system/fvSolution", fvSolution(s)},
-        {"constant/g", gravity(s)},
+        {"constant/g", gravityField(s)},
         {"constant/granularProperties", granularProperties(s)},
-        {"0/c", field(s, "volScalarField", "c", "[0 0 0 0 0 0 0]", "0", scalarPatches)},
-        {"0/p_rgh", field(s, "volScalarField", "p_rgh", "[1 -1 -2 0 0 0 0]", "0", scalarPatches)},
+        {"0/c", foamField(s, "volScalarField", "c", "[0 0 0 0 0 0 0]", "0", scalarPatches)},
+        {"0/p_rgh", foamField(s, "volScalarField", "p_rgh", "[1 -1 -2 0 0 0 0]", "0", scalarPatches)},
         // Sect. 2.4: solid no-slip at the bed, slip on the side walls; fluid
         // no-slip (laminar) on bed and walls; rigid lid, slip.
-        {"0/Us", field(s, "volVectorField", "Us", "[0 1 -1 0 0 0 0]", "(0 0 0)",
+        {"0/Us", foamField(s, "volVectorField", "Us", "[0 1 -1 0 0 0 0]", "(0 0 0)",
                        "    bottom { type noSlip; }\n"
                        "    \"(leftWall|rightWall|top)\" { type slip; }\n")},
-        {"0/Uf", field(s, "volVectorField", "Uf", "[0 1 -1 0 0 0 0]", "(0 0 0)",
+        {"0/Uf", foamField(s, "volVectorField", "Uf", "[0 1 -1 0 0 0 0]", "(0 0 0)",
                        "    \"(bottom|leftWall|rightWall)\" { type noSlip; }\n"
                        "    top { type slip; }\n")},
         {kSpecRecord, canonicalText(s)},

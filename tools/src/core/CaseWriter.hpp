@@ -13,6 +13,21 @@
 
 namespace gc {
 
+// The FoamFile header of a dictionary of the case.
+std::string foamHeader(const CaseSpec& spec, const char* cls, const char* object);
+
+// The tank as one 2-D block: patches bottom, leftWall, rightWall, top (walls)
+// and frontAndBack (empty).
+std::string blockMeshDict(const CaseSpec& spec);
+
+// constant/g of the spec's gravity.
+std::string gravityField(const CaseSpec& spec);
+
+// A uniform initial field; `patches` are boundaryField entries for the
+// walls (frontAndBack is added, empty).
+std::string foamField(const CaseSpec& spec, const char* cls, const char* name, const char* dims,
+                      const char* value, const std::string& patches);
+
 // Relative path -> content, for every file of the case.
 std::map<std::string, std::string> caseFiles(const CaseSpec& spec);
 

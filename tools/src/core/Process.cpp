@@ -31,6 +31,8 @@ namespace {
                               const std::filesystem::path& cwd, const std::filesystem::path& log) {
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (fd < 0 || ::chdir(cwd.c_str()) != 0) _exit(127);
+    // OpenFOAM warns on every path lookup when PWD is not the cwd.
+    ::setenv("PWD", cwd.c_str(), 1);
     ::dup2(fd, STDOUT_FILENO);
     ::dup2(fd, STDERR_FILENO);
     ::close(fd);
@@ -46,9 +48,10 @@ int startProcess(const std::vector<std::string>& argv, const std::filesystem::pa
         throw Failure(fmt::format("program '{}' not found in PATH", argv[0]));
     }
     const auto absoluteLog = std::filesystem::absolute(log);
+    const auto absoluteCwd = std::filesystem::absolute(cwd).lexically_normal();
     const pid_t pid = ::fork();
     if (pid < 0) throw Failure(fmt::format("cannot start {}: {}", argv[0], std::strerror(errno)));
-    if (pid == 0) execInChild(argv, cwd, absoluteLog);
+    if (pid == 0) execInChild(argv, absoluteCwd, absoluteLog);
     return pid;
 }
 
