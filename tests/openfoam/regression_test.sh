@@ -5,9 +5,10 @@
 # gave when they were recorded, so that a change in the numerics shows.
 #
 # Stated tolerances: solid mass 1e-5 (the paper's figure); L(c = 0.5) at
-# 0.66 s within 30 % of the paper's 11.1 cm: the 5 mm grid is known to fall
-# 26 % short (docs/numerics.md; 2 mm: 8.7 %). Pins (recorded at 5 mm with
-# the solver of this commit's docs/numerics.md): H 1.50 cm, L 8.18 cm within 2 %.
+# 0.66 s within 25 % of the paper's 11.1 cm: the 5 mm grid is known to fall
+# 20 % short (docs/numerics.md; 2 mm: 7 % long). Pins (recorded at 5 mm with
+# vanLeer01 on c and GAMG on p_rgh, docs/numerics.md): H 1.99 cm, L 8.86 cm
+# within 2 % (they were 1.50 and 8.18 with upwind c).
 # Usage: regression_test.sh <case2-loose spec> <experiments dir> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -17,6 +18,6 @@ mesh_case "$case_dir"
 run_solver "$case_dir"
 
 collapse validate "$case_dir" --packing loose --experiments "$2" \
-    --tolerance mass=1e-5 --tolerance paper_L=0.30
-check "pinned H(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'H(c=0.5)')" near "0.01500:0.02"
-check "pinned L(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'L(c=0.5)')" near "0.0818:0.02"
+    --tolerance mass=1e-5 --tolerance paper_L=0.25
+check "pinned H(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'H(c=0.5)')" near "0.01991:0.02"
+check "pinned L(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'L(c=0.5)')" near "0.0886:0.02"

@@ -94,10 +94,12 @@ std::string setFieldsDict(const CaseSpec& s) {
         s.geometry.columnWidth, s.geometry.columnHeight, s.geometry.ci);
 }
 
+// c is advected with the bounded vanLeer01 scheme: upwind's numerical
+// diffusion made H and L strongly grid-dependent (docs/numerics.md).
 std::string fvSchemes(const CaseSpec& s) {
     return foamHeader(s, "dictionary", "fvSchemes") +
            "ddtSchemes      { default Euler; }\ngradSchemes     { default Gauss linear; }\n"
-           "divSchemes\n{\n    default         none;\n    div(phisNonElastic,c) Gauss upwind;\n"
+           "divSchemes\n{\n    default         none;\n    div(phisNonElastic,c) Gauss vanLeer01;\n"
            "    div(phis,Us)    Gauss upwind;\n    div(phif,Uf)    Gauss upwind;\n"
            "    div((muS*dev2(T(grad(Us))))) Gauss linear;\n"
            "    div((muF*dev2(T(grad(Uf))))) Gauss linear;\n}\n"
@@ -105,11 +107,13 @@ std::string fvSchemes(const CaseSpec& s) {
            "interpolationSchemes { default linear; }\nsnGradSchemes   { default corrected; }\n";
 }
 
+// GAMG on p_rgh: the pressure solve was half of the instructions with PCG
+// (docs/performance.md).
 std::string fvSolution(const CaseSpec& s) {
     return foamHeader(s, "dictionary", "fvSolution") + fmt::format(
         "solvers\n{{\n"
         "    \"c(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
-        "    p_rgh {{ solver PCG; preconditioner DIC; tolerance 1e-8; relTol 0.01; }}\n"
+        "    p_rgh {{ solver GAMG; smoother GaussSeidel; tolerance 1e-8; relTol 0.01; }}\n"
         "    p_rghFinal {{ $p_rgh; relTol 0; }}\n"
         "    \"(Us|Uf)(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-9; relTol 0; }}\n"
         "}}\n\nPIMPLE\n{{\n    nOuterCorrectors    {};\n    nCorrectors         1;\n"
