@@ -4,7 +4,8 @@ add_library(gc_closures STATIC
     closures/Parameters.cpp
     closures/Settling.cpp
     closures/ResponseTime.cpp
-    closures/SolidStress.cpp)
+    closures/SolidStress.cpp
+    closures/Turbulence.cpp)
 target_include_directories(gc_closures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gc_closures PUBLIC fmt::fmt PRIVATE gc_warnings)
 

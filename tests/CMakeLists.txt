@@ -5,7 +5,8 @@ add_executable(closures_tests
     closures/ParametersTest.cpp
     closures/ResponseTimeTest.cpp
     closures/SettlingTest.cpp
-    closures/SolidStressTest.cpp)
+    closures/SolidStressTest.cpp
+    closures/TurbulenceTest.cpp)
 target_link_libraries(closures_tests PRIVATE gc_closures GTest::gtest_main gc_warnings)
 gtest_discover_tests(closures_tests TEST_PREFIX "closures.")
 

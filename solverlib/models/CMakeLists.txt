@@ -1,6 +1,10 @@
 # OpenFOAM runtime-selectable wrappers around the closures, as one shared
 # library that the solver links and controlDict can load.
 add_library(granularCollapseModels SHARED
+    fluidTurbulence/fluidTurbulence/fluidTurbulence.C
+    fluidTurbulence/fluidTurbulence/fluidTurbulenceNew.C
+    fluidTurbulence/laminar/laminar.C
+    fluidTurbulence/LaunderSharma/LaunderSharma.C
     granularProperties/granularProperties.C
     granularRheology/granularRheology.C
     particleResponseTime/particleResponseTime/particleResponseTime.C
@@ -10,6 +14,7 @@ add_library(granularCollapseModels SHARED
     particleResponseTime/LeeHuang/LeeHuang.C
     particleResponseTime/LeeHuangPiecewise/LeeHuangPiecewise.C)
 target_include_directories(granularCollapseModels PUBLIC
+    ${CMAKE_CURRENT_SOURCE_DIR}/fluidTurbulence/fluidTurbulence
     ${CMAKE_CURRENT_SOURCE_DIR}/granularProperties
     ${CMAKE_CURRENT_SOURCE_DIR}/granularRheology
     ${CMAKE_CURRENT_SOURCE_DIR}/particleResponseTime/particleResponseTime

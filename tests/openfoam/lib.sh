@@ -39,6 +39,16 @@ vector_component() {
     ' "$1"
 }
 
+# scalar_value <field file> <cell index>: one entry of a written scalar
+# internalField (uniform or nonuniform)
+scalar_value() {
+    awk -v want="$2" '
+        /^internalField/ { if ($2 == "uniform") { sub(";", "", $3); print $3; exit } inside = 1; next }
+        inside && /^[(]/ { started = 1; next }
+        started { if (n++ == want) { print $1; exit } }
+    ' "$1"
+}
+
 # diagnostics_column <case> <column name>: last value of a collapseDiagnostics
 # column (a resumed run writes under postProcessing/collapse/<restart time>:
 # the latest one counts)

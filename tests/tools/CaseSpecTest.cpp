@@ -87,6 +87,11 @@ TEST(CaseSpec, OutOfRangeValuesNameKeyAndRange) {
     EXPECT_NE(errorOf(loose, {"tau_p.model=stokes"}).find("valid models are rz, engelund, new, c1"),
               std::string::npos);
     EXPECT_NE(errorOf(loose, {"bed=0.5"}).find("probes.bed = 0.5 is out of range"), std::string::npos);
+    EXPECT_NE(errorOf(loose, {"turbulence.model=kOmega"})
+                  .find("turbulence.model = 'kOmega': allowed laminar, LaunderSharma"),
+              std::string::npos);
+    EXPECT_NE(errorOf(loose, {"tau_c=0"}).find("turbulence.tau_c = 0 is out of range: allowed > 0"),
+              std::string::npos);
     EXPECT_NE(errorOf(loose, {"b"}).find("--set b: expected key=value"), std::string::npos);
 }
 
@@ -125,4 +130,16 @@ TEST(CaseWriter, DictionariesCarryTheSpecValues) {
     EXPECT_NE(files.at("system/setFieldsDict").find("volScalarFieldValue c 0.58 )"), std::string::npos);
     EXPECT_NE(files.at("system/blockMeshDict").find("(150 50 1)"), std::string::npos);
     EXPECT_NE(files.at("system/controlDict").find("endTime         12;"), std::string::npos);
+}
+
+TEST(CaseWriter, TurbulenceModelAndItsFields) {
+    const auto laminar = gc::caseFiles(gc::readCaseSpec(kCases / "case2-loose.ini", {"turbulence.model=laminar"}));
+    EXPECT_NE(laminar.at("constant/granularProperties").find("type    laminar;"), std::string::npos);
+    EXPECT_EQ(laminar.count("0/k"), 0u);
+    const auto turbulent = gc::caseFiles(gc::readCaseSpec(
+        kCases / "case2-loose.ini", {"turbulence.model=LaunderSharma", "turbulence.k=2e-8", "tau_c=0.5"}));
+    EXPECT_NE(turbulent.at("constant/granularProperties").find("LaunderSharmaCoeffs { tauC 0.5; }"),
+              std::string::npos);
+    EXPECT_NE(turbulent.at("0/k").find("internalField   uniform 2e-08;"), std::string::npos);
+    EXPECT_EQ(turbulent.count("0/epsilon"), 1u);
 }

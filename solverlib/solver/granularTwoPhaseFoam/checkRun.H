@@ -4,7 +4,9 @@
 // checkConcentration.H). Also reports the solid mass balance.
 {
     const scalar solidVolume = fvc::domainIntegrate(c).value();
-    const scalar massChange = (solidVolume - solidVolume0)/solidVolume0;
+    // Relative to the initial solid volume; absolute in a tank without grains
+    const scalar massChange =
+        (solidVolume - solidVolume0)/(solidVolume0 > 0 ? solidVolume0 : 1);
 
     Info<< "Solid mass relative change: " << massChange << endl;
 

@@ -125,6 +125,21 @@ surfaceScalarField phisNonElastic
     phis
 );
 
+// Fluid turbulence (Eqs. 5-7, 11, 12): laminar unless granularProperties
+// selects a model
+autoPtr<fluidTurbulence> turbulence
+(
+    fluidTurbulence::New
+    (
+        granularProperties.subOrEmptyDict("fluidTurbulence"),
+        c,
+        Uf,
+        phif,
+        material,
+        rheology.parameters()
+    )
+);
+
 label pRefCell = 0;
 scalar pRefValue = 0.0;
 setRefCell(p_rgh, pimple.dict(), pRefCell, pRefValue);

@@ -9,14 +9,16 @@ Description
     the rheology-based model of Lee & Huang, Eqs. (1)-(4) with the solid
     pressure of Eqs. (8), (13), (16), the solid stress of Eqs. (9), (10),
     (14), (17), and the particle response time of Eqs. (23), (24), (27) or
-    (C.1), runtime-selectable. Laminar fluid stress.
+    (C.1), runtime-selectable, and the fluid turbulence of Eqs. (5)-(7),
+    (11), (12): laminar or the Launder-Sharma k-epsilon, runtime-selectable.
 
     Per time step, iterated PIMPLE-style (docs/numerics.md):
       1. solid mass (Eq. 3) with the elastic pressure implicit in c,
       2. closures at the new state,
       3. momentum matrices of both phases without drag and face forces,
       4. drag eliminated on faces, pore-pressure equation from the
-         divergence-free mixture flux, face fluxes, cell velocities.
+         divergence-free mixture flux, face fluxes, cell velocities,
+      5. k and epsilon of the fluid (when turbulent).
 
     Fields: c, Us, Uf, p_rgh (= p - rho_f g.x, the dynamic pore pressure
     p_f^d of Sect. 4.4), and p written for output.
@@ -24,7 +26,7 @@ Description
 Usage
     granularTwoPhaseFoam [-parallel]
     with constant/granularProperties (see granularProperties.H,
-    particleResponseTime.H, granularRheology.H) and, in controlDict,
+    particleResponseTime.H, granularRheology.H, fluidTurbulence.H) and, in controlDict,
     maxCo, maxCoDense (c > c_o), maxDeltaT, minDeltaT.
 
 \*---------------------------------------------------------------------------*/
@@ -37,6 +39,7 @@ Usage
 #include "granularProperties.H"
 #include "granularRheology.H"
 #include "particleResponseTime.H"
+#include "fluidTurbulence.H"
 
 #include <cmath>
 
@@ -93,6 +96,12 @@ int main(int argc, char *argv[])
             while (pimple.correct())
             {
                 #include "pEqn.H"
+            }
+
+            // 5. Fluid turbulence, Eqs. (5)-(6)
+            if (pimple.turbCorr())
+            {
+                turbulence->correct(tauP);
             }
         }
 

@@ -1,14 +1,15 @@
 // Momentum of each phase, Eqs. (2) and (4), per unit volume and without
 // the drag exchange, the pore-pressure gradient, gravity and the solid
 // pressure: those act on faces in pEqn.H, where the drag is made implicit
-// for both phases at once (partial elimination). Laminar fluid stress.
+// for both phases at once (partial elimination). Fluid stress with the
+// eddy viscosity nu_ft, solid stress with nu_s = nu_sv + nu_st (Eq. 12).
 
 const volScalarField cEff("cEff", max(c, cResidual));
 const volScalarField alphaF("alphaF", 1 - c);
 
 // c T^s with T^s of Eq. (9): mu_s = c rho_s nu_s
-const volScalarField muS("muS", c*rhoS*rheology.nus());
-const volScalarField muF("muF", alphaF*rhoF*nuF);
+const volScalarField muS("muS", c*rhoS*(rheology.nus() + turbulence->nust(tauP)));
+const volScalarField muF("muF", alphaF*rhoF*(nuF + turbulence->nut()));
 
 fvVectorMatrix UsEqn
 (

@@ -21,6 +21,7 @@
         "Rf",
         Aff*fvc::flux(constrainHbyA(UfEqn.H()/Af, Uf, p_rgh))
       + fvc::interpolate(alphaF*rhoF)*fvc::ddtCorr(Uf, phif)
+      + fluidBodyForces
     );
 
     surfaceScalarField phisStar("phisStar", solidMobility*Rs + crossMobility*Rf);

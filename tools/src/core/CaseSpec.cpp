@@ -61,6 +61,9 @@ const std::vector<NumericKey>& numericKeys() {
         {"regularisation.nuMax", [](CaseSpec& s) -> double& { return s.regularisation.nuMax; }},
         {"regularisation.cGap", [](CaseSpec& s) -> double& { return s.regularisation.cGap; }},
         {"regularisation.cResidual", [](CaseSpec& s) -> double& { return s.regularisation.cResidual; }},
+        {"turbulence.tau_c", [](CaseSpec& s) -> double& { return s.turbulence.tauC; }},
+        {"turbulence.k", [](CaseSpec& s) -> double& { return s.turbulence.k0; }},
+        {"turbulence.epsilon", [](CaseSpec& s) -> double& { return s.turbulence.epsilon0; }},
     };
     return keys;
 }
@@ -69,9 +72,11 @@ const std::vector<NumericKey>& numericKeys() {
 constexpr const char* kNameKey = "case.name";
 constexpr const char* kModelKey = "tau_p.model";
 constexpr const char* kProbesKey = "probes.bed";
+constexpr const char* kTurbulenceKey = "turbulence.model";
+const std::vector<std::string> kTurbulenceModels{"laminar", "LaunderSharma"};
 
 std::vector<std::string> allKeys() {
-    std::vector<std::string> keys{kNameKey, kModelKey, kProbesKey};
+    std::vector<std::string> keys{kNameKey, kModelKey, kProbesKey, kTurbulenceKey};
     for (const auto& k : numericKeys()) keys.emplace_back(k.name);
     return keys;
 }
@@ -117,6 +122,12 @@ void assign(CaseSpec& spec, const std::string& where, const std::string& key,
         } catch (const std::invalid_argument& e) {
             throw InputError(fmt::format("{}: {}: {}", where, full, e.what()));
         }
+    } else if (full == kTurbulenceKey) {
+        if (std::find(kTurbulenceModels.begin(), kTurbulenceModels.end(), value) == kTurbulenceModels.end()) {
+            throw InputError(fmt::format("{}: {} = '{}': allowed {}", where, full, value,
+                                         fmt::join(kTurbulenceModels, ", ")));
+        }
+        spec.turbulence.model = value;
     } else if (full == kProbesKey) {
         spec.bedProbes = parseList(where, full, value);
     } else {
@@ -174,6 +185,10 @@ void validate(const CaseSpec& s, const std::string& where) {
     require(r.cGap > 0 && r.cGap < s.model.cc, where, "regularisation.cGap", r.cGap, "0 < cGap < c_c");
     require(r.cResidual > 0 && r.cResidual < 1e-2, where, "regularisation.cResidual", r.cResidual,
             "0 < cResidual < 0.01");
+    const auto& tu = s.turbulence;
+    require(tu.tauC > 0, where, "turbulence.tau_c", tu.tauC, "> 0");
+    require(tu.k0 > 0, where, "turbulence.k", tu.k0, "> 0");
+    require(tu.epsilon0 > 0, where, "turbulence.epsilon", tu.epsilon0, "> 0");
     for (double x : s.bedProbes) {
         require(x > 0 && x < g.tankLength, where, "probes.bed", x, "inside (0, tank_length)");
     }
@@ -205,9 +220,10 @@ CaseSpec readCaseSpec(const std::filesystem::path& path, const std::vector<std::
 
 std::string canonicalText(const CaseSpec& spec) {
     CaseSpec copy = spec;
-    std::string text = fmt::format("{} = {}\n{} = {}\n{} = {:.17g}\n", kNameKey, spec.name,
+    std::string text = fmt::format("{} = {}\n{} = {}\n{} = {:.17g}\n{} = {}\n", kNameKey, spec.name,
                                    kModelKey, closures::toString(spec.responseTimeModel),
-                                   kProbesKey, fmt::join(spec.bedProbes, " "));
+                                   kProbesKey, fmt::join(spec.bedProbes, " "), kTurbulenceKey,
+                                   spec.turbulence.model);
     for (const auto& k : numericKeys()) text += fmt::format("{} = {:.17g}\n", k.name, k.field(copy));
     return text;
 }

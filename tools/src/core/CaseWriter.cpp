@@ -101,6 +101,7 @@ std::string fvSchemes(const CaseSpec& s) {
            "ddtSchemes      { default Euler; }\ngradSchemes     { default Gauss linear; }\n"
            "divSchemes\n{\n    default         none;\n    div(phisNonElastic,c) Gauss vanLeer01;\n"
            "    div(phis,Us)    Gauss upwind;\n    div(phif,Uf)    Gauss upwind;\n"
+           "    div(alphaPhif,k) Gauss upwind;\n    div(alphaPhif,epsilon) Gauss upwind;\n"
            "    div((muS*dev2(T(grad(Us))))) Gauss linear;\n"
            "    div((muF*dev2(T(grad(Uf))))) Gauss linear;\n}\n"
            "laplacianSchemes { default Gauss linear corrected; }\n"
@@ -116,6 +117,7 @@ std::string fvSolution(const CaseSpec& s) {
         "    p_rgh {{ solver GAMG; smoother GaussSeidel; tolerance 1e-8; relTol 0.01; }}\n"
         "    p_rghFinal {{ $p_rgh; relTol 0; }}\n"
         "    \"(Us|Uf)(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-9; relTol 0; }}\n"
+        "    \"(k|epsilon)(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
         "}}\n\nPIMPLE\n{{\n    nOuterCorrectors    {};\n    nCorrectors         1;\n"
         "    nNonOrthogonalCorrectors 0;\n    momentumPredictor   yes;\n"
         "    p_rghRefPoint       ({:.10g} {:.10g} {:.10g});\n    p_rghRefValue       0;\n}}\n",
@@ -141,17 +143,34 @@ std::string granularProperties(const CaseSpec& s) {
         "c_o {:.10g}; c_c {:.10g}; c_rcp {:.10g}; K {:.10g}; chi {:.10g}; C_e3 {:.10g}; sigma_c {:.10g};\n\n"
         "particleResponseTime\n{{\n    type    {};\n"
         "    {}Coeffs {{ n {:.10g}; a_E {:.10g}; b_E {:.10g}; c_m {:.10g}; }}\n}}\n\n"
+        "fluidTurbulence\n{{\n    type    {};\n    {}Coeffs {{ tauC {:.10g}; }}\n}}\n\n"
         "DSmall      {:.10g};\nnuMax       {:.10g};\ncGap        {:.10g};\ncResidual   {:.10g};\n",
         s.material.rhoF, s.material.nuF, s.material.rhoS, s.material.d, m.a, m.b, m.I0, m.eta1,
         m.eta2, m.c0, m.cc, m.crcp, m.K, m.chi, m.Ce3, m.sigmaC, type, type, m.tauP.n, m.tauP.aE,
-        m.tauP.bE, m.tauP.cm, r.DSmall, r.nuMax, r.cGap, r.cResidual);
+        m.tauP.bE, m.tauP.cm, s.turbulence.model, s.turbulence.model, s.turbulence.tauC,
+        r.DSmall, r.nuMax, r.cGap, r.cResidual);
+}
+
+// Launder-Sharma: k = epsilon tilde = 0 on no-slip walls (small values, as
+// both divide), zero gradient under the slipping lid.
+void addTurbulenceFields(const CaseSpec& s, std::map<std::string, std::string>& files) {
+    const auto patches = [](double wall) {
+        return fmt::format("    \"(bottom|leftWall|rightWall)\" {{ type fixedValue; value uniform {:.10g}; }}\n"
+                           "    top {{ type zeroGradient; }}\n",
+                           wall);
+    };
+    const std::string k0 = fmt::format("{:.10g}", s.turbulence.k0);
+    const std::string eps0 = fmt::format("{:.10g}", s.turbulence.epsilon0);
+    files["0/k"] = foamField(s, "volScalarField", "k", "[0 2 -2 0 0 0 0]", k0.c_str(), patches(1e-15));
+    files["0/epsilon"] =
+        foamField(s, "volScalarField", "epsilon", "[0 2 -3 0 0 0 0]", eps0.c_str(), patches(1e-15));
 }
 
 }  // namespace
 
 std::map<std::string, std::string> caseFiles(const CaseSpec& s) {
     const char* scalarPatches = "    \".*\" { type zeroGradient; }\n";
-    return {
+    std::map<std::string, std::string> files{
         {"system/controlDict", controlDict(s)},
         {"system/blockMeshDict", blockMeshDict(s)},
         {"system/setFieldsDict", setFieldsDict(s)},
@@ -171,6 +190,8 @@ std::map<std::string, std::string> caseFiles(const CaseSpec& s) {
                        "    top { type slip; }\n")},
         {kSpecRecord, canonicalText(s)},
     };
+    if (s.turbulence.model != "laminar") addTurbulenceFields(s, files);
+    return files;
 }
 
 namespace {
