@@ -87,7 +87,11 @@ double turbulentSolidViscosity(double alpha, double nuFt) {
 double turbulenceCorrelation(double tauP, double k, double epsilon, double tauC) {
     // Eq. (7); without turbulence tau_l -> inf and alpha is set by tau_c.
     const double tauL = epsilon > 0.0 ? 0.165 * k / epsilon : kInf;
-    return 1.0 / (1.0 + tauP / std::min(tauL, tauC));
+    const double tau = std::min(tauL, tauC);
+    if (std::isinf(tau)) return 1.0;
+    // 1 / (1 + tau_p / tau), written so that the huge tau_p of a grain-free
+    // cell (Eq. 24 at c = 0) cannot overflow
+    return tau / (tau + tauP);
 }
 
 }  // namespace gc::closures

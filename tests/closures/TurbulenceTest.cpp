@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cfenv>
 #include <cmath>
 
 using namespace gc::closures;
@@ -36,4 +37,15 @@ TEST(Turbulence, ParticleDampingFollowsEq5) {
     const double alpha = turbulenceCorrelation(1e-9, 1.0, 1e-3, 1e30);
     EXPECT_NEAR(particleDampingRate(0.1, 1e-9, alpha, 2500, 1010),
                 2 * 2500 * 0.1 / (1010 * 0.9) / 165.0, 1e-6);
+}
+
+TEST(Turbulence, CorrelationWithoutGrainsDoesNotOverflow) {
+    // Eq. (24) at c = 0 gives a tau_p near 1e305 (no drag); the solver runs
+    // with overflow trapping, so alpha must come out without an overflow.
+    std::feclearexcept(FE_ALL_EXCEPT);
+    const double alpha = turbulenceCorrelation(4.6e305, 1e-8, 1e-5, 1e30);
+    EXPECT_FALSE(std::fetestexcept(FE_OVERFLOW | FE_INVALID | FE_DIVBYZERO));
+    EXPECT_GE(alpha, 0.0);
+    EXPECT_LT(alpha, 1e-300);
+    EXPECT_EQ(turbulenceCorrelation(1e-3, 1.0, 0.0, 1e300), 1e300 / (1e300 + 1e-3));
 }

@@ -174,7 +174,8 @@ void Foam::fluidTurbulenceModels::LaunderSharma::correct(const volScalarField& t
         (rhoS - rhoF)/rhoF*alphaF*nut_/sigmaC*(fvc::grad(c_) & g)
     );
     const volScalarField alpha(correlation(tauP));
-    volScalarField damping("damping", 2*rhoS*c_*(1 - alpha)/(tauP*rhoF));
+    // (c rho_s / tau_p first: tau_p is huge where there are no grains)
+    const volScalarField damping("damping", 2*(1 - alpha)*(rhoS*c_/tauP)/rhoF);
 
     volScalarField f2(Rt());
     applyToValues(f2, gc::closures::launderSharmaF2);
