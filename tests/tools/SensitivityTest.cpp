@@ -1,5 +1,6 @@
 // Sensitivity plans read from the paper's Tables 3 and 4.
 #include "core/CaseSpec.hpp"
+#include "core/Errors.hpp"
 #include "core/Sensitivity.hpp"
 
 #include <gtest/gtest.h>
@@ -39,4 +40,21 @@ TEST(Sensitivity, Table4LeavesOutTheUnstatedValues) {
               6);
     EXPECT_EQ(gc::variantSlug("tau_p=rz"), "tau_p_rz");
     EXPECT_EQ(gc::variantSlug("c_i=0.554"), "c_i_0.554");
+}
+
+TEST(Sensitivity, OnlyTheRequestedRows) {
+    const auto paper = gc::loadPaperValues(kSource / "reference-data/lee-huang-paper.csv");
+    std::vector<std::string> skipped;
+    const auto plan = gc::sensitivityPlan(paper, "loose", skipped);
+    const auto taup = gc::keepParameters(plan, {"tau_p"});
+    ASSERT_EQ(taup.size(), 3u);  // rz, engelund, new
+    for (const auto& v : taup) EXPECT_EQ(v.parameter, "tau_p");
+    EXPECT_EQ(gc::keepParameters(plan, {}).size(), plan.size());
+    try {
+        gc::keepParameters(plan, {"tau_q"});
+        FAIL() << "no error for an unknown parameter";
+    } catch (const gc::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("'tau_q' is not varied in this table: allowed"), std::string::npos)
+            << e.what();
+    }
 }

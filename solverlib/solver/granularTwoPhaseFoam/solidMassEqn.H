@@ -5,8 +5,9 @@
 // -M_s d(c p_se)/dc grad c, d(c p_se)/dc as a secant on each face (exact at
 // the current c), and made implicit in c: a consolidation
 // diffusion. This is the advection-diffusion form of Sect. 3; it lifts the
-// elastic-wave time-step limit, and with upwind advection the matrix keeps
-// c >= 0 (docs/numerics.md).
+// elastic-wave time-step limit. The advection is vanLeer01 (fvSchemes):
+// far less diffusive than upwind, which kept an M-matrix (c >= 0 exactly);
+// vanLeer01 lets c dip to -1e-30 in loose runs (docs/numerics.md).
 {
     const surfaceScalarField consolidationDiffusivity
     (

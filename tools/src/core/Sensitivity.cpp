@@ -3,6 +3,7 @@
 #include "core/Errors.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <set>
@@ -30,6 +31,26 @@ std::vector<Variant> sensitivityPlan(const std::vector<PaperValue>& paper, const
         }
     }
     return plan;
+}
+
+std::vector<Variant> keepParameters(const std::vector<Variant>& plan,
+                                    const std::vector<std::string>& parameters) {
+    if (parameters.empty()) return plan;
+    std::vector<std::string> known;
+    for (const auto& v : plan) {
+        if (std::find(known.begin(), known.end(), v.parameter) == known.end()) known.push_back(v.parameter);
+    }
+    for (const auto& p : parameters) {
+        if (std::find(known.begin(), known.end(), p) == known.end()) {
+            throw InputError(fmt::format("--parameters: '{}' is not varied in this table: allowed {}", p,
+                                         fmt::join(known, ", ")));
+        }
+    }
+    std::vector<Variant> kept;
+    for (const auto& v : plan) {
+        if (std::find(parameters.begin(), parameters.end(), v.parameter) != parameters.end()) kept.push_back(v);
+    }
+    return kept;
 }
 
 std::string variantSlug(const std::string& name) {

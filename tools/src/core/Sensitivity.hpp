@@ -20,6 +20,11 @@ struct Variant {
 std::vector<Variant> sensitivityPlan(const std::vector<PaperValue>& paper, const std::string& packing,
                                      std::vector<std::string>& skipped);
 
+// The variants of `plan` whose parameter is one of `parameters` (all when
+// empty). Throws InputError naming an unknown parameter and the allowed ones.
+std::vector<Variant> keepParameters(const std::vector<Variant>& plan,
+                                    const std::vector<std::string>& parameters);
+
 // A directory name for a variant ("b=3" -> "b_3").
 std::string variantSlug(const std::string& name);
 

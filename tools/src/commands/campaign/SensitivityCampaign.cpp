@@ -101,15 +101,18 @@ void tornado(const std::vector<Outcome>& outcomes, const fs::path& dir, const st
 
 int sensitivityCampaign(const Args& args, Context& ctx) {
     const std::string usage =
-        "collapse campaign sensitivity --out DIR --packing loose|dense [--cell-size M] [--jobs N]";
+        "collapse campaign sensitivity --out DIR --packing loose|dense [--cell-size M] "
+        "[--parameters tau_p,b,...] [--jobs N]";
     std::string out, packing;
+    std::vector<std::string> parameters;
     double cellSize = 0.005;
     CampaignOptions common;
     po::options_description desc("options");
     desc.add_options()
         ("out", po::value(&out)->required(), "campaign folder; a rerun resumes it")
         ("packing", po::value(&packing)->required(), "loose (Table 3, t = 0.66 s) or dense (Table 4, t = 9 s)")
-        ("cell-size", po::value(&cellSize)->default_value(cellSize, "0.005"), "grid [m]");
+        ("cell-size", po::value(&cellSize)->default_value(cellSize, "0.005"), "grid [m]")
+        ("parameters", po::value(&parameters)->multitoken(), "only these rows of the table (e.g. tau_p), besides the base run");
     addCampaignOptions(desc, common);
     const auto vm = parseOptions(desc, args, usage, ctx);
     if (!vm) return 0;
@@ -117,7 +120,7 @@ int sensitivityCampaign(const Args& args, Context& ctx) {
 
     const auto paper = loadPaperValues(fs::path(common.referenceData) / "lee-huang-paper.csv");
     std::vector<std::string> skipped;
-    std::vector<Variant> plan = sensitivityPlan(paper, packing, skipped);
+    std::vector<Variant> plan = keepParameters(sensitivityPlan(paper, packing, skipped), parameters);
     plan.insert(plan.begin(), Variant{"base", "base", {}});
     const bool loose = packing == "loose";
     const double t = loose ? 0.66 : 9.0;
