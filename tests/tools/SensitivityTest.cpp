@@ -18,9 +18,12 @@ TEST(Sensitivity, Table3BecomesRunnableOverrides) {
     const auto paper = gc::loadPaperValues(kSource / "reference-data/lee-huang-paper.csv");
     std::vector<std::string> skipped;
     const auto plan = gc::sensitivityPlan(paper, "loose", skipped);
-    // 13 parameters in Table 3, two values each (tau_p: three); 1/sigma_c left out
-    EXPECT_EQ(plan.size(), 25u);
-    EXPECT_EQ(skipped.size(), 2u);
+    // 13 parameters in Table 3, two values each (tau_p: three)
+    EXPECT_EQ(plan.size(), 27u);
+    EXPECT_TRUE(skipped.empty());
+    const auto none = std::find_if(plan.begin(), plan.end(), [](const auto& v) { return v.name == "1/sigma_c=0"; });
+    ASSERT_NE(none, plan.end());
+    EXPECT_EQ(none->overrides, std::vector<std::string>{"sigma_c=1e+30"});
     const auto rz = std::find_if(plan.begin(), plan.end(), [](const auto& v) { return v.name == "tau_p=rz"; });
     ASSERT_NE(rz, plan.end());
     EXPECT_EQ(rz->overrides, std::vector<std::string>{"tau_p.model=rz"});

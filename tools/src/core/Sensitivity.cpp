@@ -23,7 +23,10 @@ std::vector<Variant> sensitivityPlan(const std::vector<PaperValue>& paper, const
         if (value.find("..") != std::string::npos) {
             skipped.push_back(v.variant + ": the paper gives three values without the parameter values");
         } else if (parameter == "1/sigma_c") {
-            skipped.push_back(v.variant + ": sigma_c acts through the turbulence model only; laminar runs ignore it");
+            // 1/sigma_c = 0: no turbulent dispersion and diffusion, sigma_c -> inf
+            const double inverse = std::stod(value);
+            const double sigmaC = inverse > 0 ? 1 / inverse : 1e30;
+            plan.push_back({v.variant, parameter, {fmt::format("sigma_c={:.17g}", sigmaC)}});
         } else if (parameter == "tau_p") {
             plan.push_back({v.variant, parameter, {"tau_p.model=" + value}});
         } else {
