@@ -140,6 +140,10 @@ autoPtr<fluidTurbulence> turbulence
     )
 );
 
+// Cell velocities and forces from face values (fvc::reconstruct, with the
+// mesh part computed once)
+const faceReconstruction reconstruct(mesh);
+
 label pRefCell = 0;
 scalar pRefValue = 0.0;
 setRefCell(p_rgh, pimple.dict(), pRefCell, pRefValue);

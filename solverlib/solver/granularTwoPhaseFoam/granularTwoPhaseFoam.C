@@ -40,6 +40,7 @@ Usage
 #include "granularRheology.H"
 #include "particleResponseTime.H"
 #include "fluidTurbulence.H"
+#include "faceReconstruction.H"
 
 #include <cmath>
 

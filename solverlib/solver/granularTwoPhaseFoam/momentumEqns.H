@@ -35,6 +35,6 @@ if (pimple.momentumPredictor())
 {
     // Predictors with the drag implicit in the own velocity only; they give
     // the matrices' H operators better velocities to act on
-    solve(UsEqn + fvm::Sp(K, Us) == K*Uf + fvc::reconstruct(solidForces));
-    solve(UfEqn + fvm::Sp(K, Uf) == K*Us + fvc::reconstruct(fluidForces));
+    solve(UsEqn + fvm::Sp(K, Us) == K*Uf + reconstruct(solidForces));
+    solve(UfEqn + fvm::Sp(K, Uf) == K*Us + reconstruct(fluidForces));
 }

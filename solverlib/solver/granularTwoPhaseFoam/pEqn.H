@@ -59,9 +59,9 @@
         }
     }
 
-    Us = fvc::reconstruct(phis);
+    Us = reconstruct(phis);
     Us.correctBoundaryConditions();
-    Uf = fvc::reconstruct(phif);
+    Uf = reconstruct(phif);
     Uf.correctBoundaryConditions();
 
     // For the next solid mass solve: the consolidation mobility, and the
