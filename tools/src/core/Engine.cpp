@@ -2,6 +2,7 @@
 
 #include "core/Errors.hpp"
 #include "core/LocalEngine.hpp"
+#include "core/Process.hpp"
 #include "core/SlurmEngine.hpp"
 #include "core/Table.hpp"
 
@@ -39,6 +40,17 @@ std::string readTail(const fs::path& p, std::size_t bytes) {
     return ss.str();
 }
 
+// Throws InputError unless every path is a case directory.
+void requireCaseDirectories(const std::vector<fs::path>& cases) {
+    for (const auto& c : cases) {
+        if (!fs::exists(c / "system/controlDict")) {
+            throw InputError(fmt::format("{} is not a case directory (no system/controlDict); "
+                                         "make one with collapse generate",
+                                         c.string()));
+        }
+    }
+}
+
 }  // namespace
 
 int RunOptions::defaultJobs() {
@@ -68,14 +80,33 @@ void writeDecomposeParDict(const fs::path& caseDir, int ranks) {
                                     ranks));
 }
 
-void requireCaseDirectories(const std::vector<fs::path>& cases) {
-    for (const auto& c : cases) {
-        if (!fs::exists(c / "system/controlDict")) {
-            throw InputError(fmt::format("{} is not a case directory (no system/controlDict); "
-                                         "make one with collapse generate",
-                                         c.string()));
-        }
+std::optional<std::string> settledBefore(const fs::path& caseDir, const RunState& state,
+                                         bool retryFailed, RunSummary& summary) {
+    const std::string name = caseDir.filename().string();
+    if (state.status == RunStatus::Done) {
+        ++summary.done;
+        return name + ": done already";
     }
+    if (state.status == RunStatus::Failed && !retryFailed) {
+        ++summary.failed;
+        summary.failures.push_back(fmt::format("{}: {}", caseDir.string(), state.message));
+        return fmt::format("{}: failed before ({}); --retry-failed runs it again", name, state.message);
+    }
+    return std::nullopt;
+}
+
+std::string recordFailure(const fs::path& caseDir, RunState state, const std::string& reason,
+                          RunSummary& summary) {
+    state.status = RunStatus::Failed;
+    state.pid = 0;
+    state.message = reason;
+    writeRunState(caseDir, state);
+    ++summary.failed;
+    summary.failures.push_back(fmt::format("{}: {}", caseDir.string(), reason));
+    const fs::path log = caseDir / kSolverLog;
+    return fmt::format("{}: FAILED{}: {}\n--- tail of {} ---\n{}---", caseDir.filename().string(),
+                       state.job.empty() ? "" : " (" + state.job + ")", reason, log.string(),
+                       tailOfFile(log, 15));
 }
 
 RunSummary runCases(const std::vector<fs::path>& cases, const RunOptions& options,

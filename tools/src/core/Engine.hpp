@@ -5,9 +5,12 @@
 // engine (SlurmEngine.hpp, one job array on a cluster).
 #pragma once
 
+#include "core/RunState.hpp"
+
 #include <atomic>
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,10 +64,18 @@ inline const char* const kSolverLog = "log.solver";
 // x (the packaged scotch and metis are dummies, docs/openfoam-on-debian.md).
 void writeDecomposeParDict(const std::filesystem::path& caseDir, int ranks);
 
+// What every engine does first with a case that ended before: a done run is
+// counted as done, a failed one as failed unless it is to be retried. The
+// line to print when the run is settled so; nullopt when it still has to run.
+std::optional<std::string> settledBefore(const std::filesystem::path& caseDir, const RunState& state,
+                                         bool retryFailed, RunSummary& summary);
+
+// Marks a run failed in its run-state file (`state` as last read), counts it,
+// and returns the report to print: the reason and the tail of the solver log.
+std::string recordFailure(const std::filesystem::path& caseDir, RunState state,
+                          const std::string& reason, RunSummary& summary);
+
 // "t = 0.41 / 1.32 s, deltaT = 0.0008 s, ETA 60 s" from a run's log and controlDict
 std::string progressLine(const std::filesystem::path& caseDir);
-
-// Throws InputError unless every path is a case directory.
-void requireCaseDirectories(const std::vector<std::filesystem::path>& cases);
 
 }  // namespace gc

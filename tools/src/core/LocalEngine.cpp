@@ -58,17 +58,14 @@ private:
         ++finishedWorkers_;
     }
 
-    void recordFailure(const fs::path& c, RunState state, const std::string& reason) {
-        state.status = RunStatus::Failed;
-        state.pid = 0;
-        state.message = reason;
-        writeRunState(c, state);
-        const std::string tail = tailOfFile(c / kSolverLog, 15);
-        say(fmt::format("{}: FAILED: {}\n--- tail of {} ---\n{}---", c.filename().string(), reason,
-                        (c / kSolverLog).string(), tail));
-        std::lock_guard<std::mutex> lock(mutex_);
-        ++summary_.failed;
-        summary_.failures.push_back(fmt::format("{}: {}", c.string(), reason));
+    void fail(const fs::path& c, RunState state, const std::string& reason) {
+        state.job.clear();  // failed here, not as a SLURM task
+        std::string report;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            report = recordFailure(c, state, reason, summary_);
+        }
+        say(report);
     }
 
     // blockMesh and setFields once; decomposePar once per rank count.
@@ -84,7 +81,7 @@ private:
         }
         for (const auto& step : steps) {
             if (runProcess(step, c, c / kSolverLog).exitCode != 0) {
-                recordFailure(c, readRunState(c), step.front() + " failed");
+                fail(c, readRunState(c), step.front() + " failed");
                 return false;
             }
         }
@@ -94,17 +91,13 @@ private:
     void runOne(const fs::path& c) {
         RunState state = readRunState(c);
         const std::string name = c.filename().string();
-        if (state.status == RunStatus::Done) {
-            say(name + ": done already");
+        std::optional<std::string> settled;
+        {
             std::lock_guard<std::mutex> lock(mutex_);
-            ++summary_.done;
-            return;
+            settled = settledBefore(c, state, options_.retryFailed, summary_);
         }
-        if (state.status == RunStatus::Failed && !options_.retryFailed) {
-            say(fmt::format("{}: failed before ({}); --retry-failed runs it again", name, state.message));
-            std::lock_guard<std::mutex> lock(mutex_);
-            ++summary_.failed;
-            summary_.failures.push_back(fmt::format("{}: {}", c.string(), state.message));
+        if (settled) {
+            say(*settled);
             return;
         }
         if (!state.job.empty() && state.status != RunStatus::Failed) {
@@ -158,7 +151,7 @@ private:
             std::lock_guard<std::mutex> lock(mutex_);
             ++summary_.done;
         } else {
-            recordFailure(c, state, fmt::format("{} exited with status {}", options_.solver, exitCode));
+            fail(c, state, fmt::format("{} exited with status {}", options_.solver, exitCode));
         }
     }
 

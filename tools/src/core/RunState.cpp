@@ -39,13 +39,8 @@ std::string toString(RunStatus status) {
 RunState readRunState(const std::filesystem::path& caseDir) {
     const auto file = caseDir / kFile;
     RunState state;
-    std::ifstream is(file);
-    if (!is) return state;  // never started
-    std::map<std::string, std::string> values;
-    for (std::string line; std::getline(is, line);) {
-        const auto eq = line.find('=');
-        if (eq != std::string::npos) values[line.substr(0, eq)] = line.substr(eq + 1);
-    }
+    if (!std::filesystem::exists(file)) return state;  // never started
+    auto values = readKeyValueFile(file);
     state.status = parseStatus(values["status"], file);
     state.pid = values.count("pid") ? std::stoi(values["pid"]) : 0;
     state.exitCode = values.count("exit_code") ? std::stoi(values["exit_code"]) : 0;

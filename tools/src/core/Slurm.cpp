@@ -2,12 +2,12 @@
 
 #include "core/Errors.hpp"
 #include "core/IniFile.hpp"
+#include "core/Table.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -123,13 +123,8 @@ RunStatus queuedRunStatus(const std::string& slurmState) {
 
 std::optional<TaskResult> readTaskResult(const fs::path& caseDir) {
     const fs::path file = caseDir / kTaskResult;
-    std::ifstream is(file);
-    if (!is) return std::nullopt;
-    std::map<std::string, std::string> values;
-    for (std::string line; std::getline(is, line);) {
-        const auto eq = line.find('=');
-        if (eq != std::string::npos) values[line.substr(0, eq)] = line.substr(eq + 1);
-    }
+    if (!fs::exists(file)) return std::nullopt;
+    auto values = readKeyValueFile(file);
     TaskResult result;
     result.exitCode = parseInt(values["exit_code"], file, "exit_code");
     result.wallSeconds = parseInt(values["wall_seconds"], file, "wall_seconds");

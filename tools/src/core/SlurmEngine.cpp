@@ -69,15 +69,8 @@ private:
     // Counts what needs nothing; records the tasks to follow. True: submit it.
     bool classify(const fs::path& c) {
         const RunState state = readRunState(c);
-        if (state.status == RunStatus::Done) {
-            say(name(c) + ": done already");
-            ++summary_.done;
-            return false;
-        }
-        if (state.status == RunStatus::Failed && !options_.retryFailed) {
-            say(fmt::format("{}: failed before ({}); --retry-failed runs it again", name(c), state.message));
-            ++summary_.failed;
-            summary_.failures.push_back(fmt::format("{}: {}", c.string(), state.message));
+        if (const auto settled = settledBefore(c, state, options_.retryFailed, summary_)) {
+            say(*settled);
             return false;
         }
         if (state.status == RunStatus::Running && state.job.empty() && !isStale(state)) {
@@ -93,8 +86,7 @@ private:
 
     // task -> SLURM state of every followed task still in the queue.
     std::map<std::string, std::string> queuedTasks() {
-        std::set<std::string> jobs;
-        for (const auto& [c, task] : followed_) jobs.insert(jobOf(task));
+        const std::set<std::string> jobs = jobsFollowed();
         if (jobs.empty()) return {};
         const auto answer = captureProcess(
             {"squeue", "-h", "-r", "-j", fmt::format("{}", fmt::join(jobs, ",")), "-o", "%i|%T"});
@@ -126,7 +118,7 @@ private:
             const std::string lost = fmt::format("{} ended without a result{}", task,
                                                  accounted.empty() ? "" : " (sacct: " + accounted + ")");
             if (!resubmitted_.insert(c).second) {
-                recordFailure(c, state, task, lost + ", twice");
+                say(recordFailure(c, state, lost + ", twice", summary_));
                 return false;
             }
             say(fmt::format("{}: {}; submitting it again, to resume from its last written time",
@@ -144,19 +136,8 @@ private:
             ++summary_.done;
             return false;
         }
-        recordFailure(c, state, task, failureReason(*result));
+        say(recordFailure(c, state, failureReason(*result), summary_));
         return false;
-    }
-
-    void recordFailure(const fs::path& c, RunState state, const std::string& task,
-                       const std::string& reason) {
-        state.status = RunStatus::Failed;
-        state.message = reason;
-        writeRunState(c, state);
-        say(fmt::format("{}: FAILED ({}): {}\n--- tail of {} ---\n{}---", name(c), task, reason,
-                        (c / kSolverLog).string(), tailOfFile(c / kSolverLog, 15)));
-        ++summary_.failed;
-        summary_.failures.push_back(fmt::format("{}: {}", c.string(), reason));
     }
 
     fs::path scriptDir() const {

@@ -41,6 +41,16 @@ std::string readTextFile(const std::filesystem::path& path) {
     return text.str();
 }
 
+std::map<std::string, std::string> readKeyValueFile(const std::filesystem::path& path) {
+    std::ifstream is(path);
+    std::map<std::string, std::string> values;
+    for (std::string line; std::getline(is, line);) {
+        const auto eq = line.find('=');
+        if (eq != std::string::npos) values[line.substr(0, eq)] = line.substr(eq + 1);
+    }
+    return values;
+}
+
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text) {
     const std::filesystem::path tmp = path.string() + ".tmp";
     {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,5 +25,9 @@ void writeFileAtomically(const std::filesystem::path& path, const std::string& t
 
 // The whole file as text; empty when it cannot be read.
 std::string readTextFile(const std::filesystem::path& path);
+
+// The "key=value" lines of a file (run-state, slurm-result); empty when it
+// cannot be read.
+std::map<std::string, std::string> readKeyValueFile(const std::filesystem::path& path);
 
 }  // namespace gc
