@@ -38,6 +38,20 @@ std::string blockMeshDict(const CaseSpec& s) {
         L, H, D, s.cellsX(), s.cellsY());
 }
 
+std::string columnSetFieldsDict(const CaseSpec& s, const std::string& outside,
+                                const std::string& inside) {
+    return foamHeader(s, "dictionary", "setFieldsDict") + fmt::format(
+        "defaultFieldValues ( {} );\nregions\n(\n    boxToCell\n    {{\n"
+        "        box (0 0 -1) ({:.10g} {:.10g} 1);\n"
+        "        fieldValues ( {} );\n    }}\n);\n",
+        outside, s.geometry.columnWidth, s.geometry.columnHeight, inside);
+}
+
+std::string pressureReferencePoint(const CaseSpec& s) {
+    return fmt::format("({:.10g} {:.10g} {:.10g})", s.geometry.tankLength - 0.5 * s.cellSize,
+                       s.geometry.tankHeight - 0.5 * s.cellSize, 0.5 * s.cellSize);
+}
+
 std::string gravityField(const CaseSpec& s) {
     return foamHeader(s, "uniformDimensionedVectorField", "g") +
            fmt::format("dimensions      [0 1 -2 0 0 0 0];\nvalue           (0 {:.10g} 0);\n",
@@ -87,11 +101,8 @@ std::string controlDict(const CaseSpec& s) {
 }
 
 std::string setFieldsDict(const CaseSpec& s) {
-    return foamHeader(s, "dictionary", "setFieldsDict") + fmt::format(
-        "defaultFieldValues ( volScalarFieldValue c 0 );\nregions\n(\n    boxToCell\n    {{\n"
-        "        box (0 0 -1) ({:.10g} {:.10g} 1);\n"
-        "        fieldValues ( volScalarFieldValue c {:.10g} );\n    }}\n);\n",
-        s.geometry.columnWidth, s.geometry.columnHeight, s.geometry.ci);
+    return columnSetFieldsDict(s, "volScalarFieldValue c 0",
+                               fmt::format("volScalarFieldValue c {:.10g}", s.geometry.ci));
 }
 
 // c is advected with the bounded vanLeer01 scheme: upwind's numerical
@@ -120,9 +131,8 @@ std::string fvSolution(const CaseSpec& s) {
         "    \"(k|epsilon)(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
         "}}\n\nPIMPLE\n{{\n    nOuterCorrectors    {};\n    nCorrectors         1;\n"
         "    nNonOrthogonalCorrectors 0;\n    momentumPredictor   yes;\n"
-        "    p_rghRefPoint       ({:.10g} {:.10g} {:.10g});\n    p_rghRefValue       0;\n}}\n",
-        static_cast<int>(s.time.outerCorrectors), s.geometry.tankLength - 0.5 * s.cellSize,
-        s.geometry.tankHeight - 0.5 * s.cellSize, 0.5 * s.cellSize);
+        "    p_rghRefPoint       {};\n    p_rghRefValue       0;\n}}\n",
+        static_cast<int>(s.time.outerCorrectors), pressureReferencePoint(s));
 }
 
 std::string granularProperties(const CaseSpec& s) {

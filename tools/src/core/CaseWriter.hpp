@@ -20,6 +20,15 @@ std::string foamHeader(const CaseSpec& spec, const char* cls, const char* object
 // and frontAndBack (empty).
 std::string blockMeshDict(const CaseSpec& spec);
 
+// setFieldsDict of the initial column: the volScalarFieldValue entries
+// `outside` everywhere, `inside` in the column box (both as setFields lists).
+std::string columnSetFieldsDict(const CaseSpec& spec, const std::string& outside,
+                                const std::string& inside);
+
+// The cell centre in the top right corner of the tank, "(x y z)": where the
+// pressure level is fixed.
+std::string pressureReferencePoint(const CaseSpec& spec);
+
 // constant/g of the spec's gravity.
 std::string gravityField(const CaseSpec& spec);
 

@@ -94,19 +94,16 @@ std::string fvSolution(const CaseSpec& s) {
         "        relTol 0; minIter 1; }}\n"
         "    \"(h|e).*\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-6; relTol 0.01; }}\n}}\n\n"
         "PIMPLE\n{{\n    nOuterCorrectors {};\n    nCorrectors 1;\n    nNonOrthogonalCorrectors 0;\n"
-        "    pRefPoint ({:.10g} {:.10g} {:.10g});\n    pRefValue 1e5;\n}}\n\n"
+        "    pRefPoint {};\n    pRefValue 1e5;\n}}\n\n"
         "relaxationFactors {{ equations {{ \".*\" 1; }} }}\n",
-        static_cast<int>(s.time.outerCorrectors), s.geometry.tankLength - 0.5 * s.cellSize,
-        s.geometry.tankHeight - 0.5 * s.cellSize, 0.5 * s.cellSize);
+        static_cast<int>(s.time.outerCorrectors), pressureReferencePoint(s));
 }
 
 std::string setFieldsDict(const CaseSpec& s) {
-    return foamHeader(s, "dictionary", "setFieldsDict") + fmt::format(
-        "defaultFieldValues ( volScalarFieldValue alpha.particles 0 volScalarFieldValue alpha.water 1 );\n"
-        "regions\n(\n    boxToCell\n    {{\n        box (0 0 -1) ({:.10g} {:.10g} 1);\n"
-        "        fieldValues ( volScalarFieldValue alpha.particles {:.10g} "
-        "volScalarFieldValue alpha.water {:.10g} );\n    }}\n);\n",
-        s.geometry.columnWidth, s.geometry.columnHeight, s.geometry.ci, 1 - s.geometry.ci);
+    return columnSetFieldsDict(
+        s, "volScalarFieldValue alpha.particles 0 volScalarFieldValue alpha.water 1",
+        fmt::format("volScalarFieldValue alpha.particles {:.10g} volScalarFieldValue alpha.water {:.10g}",
+                    s.geometry.ci, 1 - s.geometry.ci));
 }
 
 }  // namespace
