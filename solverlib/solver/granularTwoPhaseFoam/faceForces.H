@@ -25,7 +25,7 @@ const surfaceScalarField solidBodyForces
 (
     "solidBodyForces",
     cf*(rhoS - rhoF)*(g & mesh.Sf())
-  - fvc::snGrad(c*(rheology.psr() + turbulence->pst(tauP)))*mesh.magSf()
+  - fvc::snGrad(c*(rheology.psr() + turbulence->pst(alphaTurbulence)))*mesh.magSf()
   + elasticForces
   + dispersion
 );

@@ -7,8 +7,12 @@
 const volScalarField cEff("cEff", max(c, cResidual));
 const volScalarField alphaF("alphaF", 1 - c);
 
+// Correlation of grain and fluid turbulence, Eq. (7): for nu_st here and
+// p_st in faceForces.H
+const volScalarField alphaTurbulence(turbulence->correlation(tauP));
+
 // c T^s with T^s of Eq. (9): mu_s = c rho_s nu_s
-const volScalarField muS("muS", c*rhoS*(rheology.nus() + turbulence->nust(tauP)));
+const volScalarField muS("muS", c*rhoS*(rheology.nus() + turbulence->nust(alphaTurbulence)));
 const volScalarField muF("muF", alphaF*rhoF*(nuF + turbulence->nut()));
 
 fvVectorMatrix UsEqn

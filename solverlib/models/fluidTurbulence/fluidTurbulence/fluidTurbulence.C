@@ -94,18 +94,18 @@ Foam::fluidTurbulence::correlation(const volScalarField& tauP) const
 
 
 Foam::tmp<Foam::volScalarField>
-Foam::fluidTurbulence::pst(const volScalarField& tauP) const
+Foam::fluidTurbulence::pst(const volScalarField& alpha) const
 {
     // Eq. (11); the closure turbulentPressure is linear in alpha k
     const dimensionedScalar rhoS("rhoS", dimDensity, material_.rhoS);
-    return volScalarField::New("pst", 2.0/3.0*rhoS*correlation(tauP)*k());
+    return volScalarField::New("pst", 2.0/3.0*rhoS*alpha*k());
 }
 
 
 Foam::tmp<Foam::volScalarField>
-Foam::fluidTurbulence::nust(const volScalarField& tauP) const
+Foam::fluidTurbulence::nust(const volScalarField& alpha) const
 {
-    return volScalarField::New("nust", correlation(tauP)*nut());  // Eq. (12)
+    return volScalarField::New("nust", alpha*nut());  // Eq. (12)
 }
 
 

@@ -144,11 +144,11 @@ public:
         //- Correlation alpha of grain and fluid motion, Eq. (7)
         tmp<volScalarField> correlation(const volScalarField& tauP) const;
 
-        //- Turbulent solid pressure p_st, Eq. (11) [Pa]
-        tmp<volScalarField> pst(const volScalarField& tauP) const;
+        //- Turbulent solid pressure p_st, Eq. (11) [Pa], at the correlation alpha
+        tmp<volScalarField> pst(const volScalarField& alpha) const;
 
-        //- Turbulent solid viscosity nu_st, Eq. (12) [m2/s]
-        tmp<volScalarField> nust(const volScalarField& tauP) const;
+        //- Turbulent solid viscosity nu_st, Eq. (12) [m2/s], at alpha
+        tmp<volScalarField> nust(const volScalarField& alpha) const;
 
         //- Turbulent dispersion on the solid, as F . S_f per face [N]:
         //  -(rho_s / tau_p) (1 - c) nu_ft / sigma_c snGrad(c) |S_f|,
