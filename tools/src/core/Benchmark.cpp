@@ -21,21 +21,15 @@ namespace {
 
 const char* kReference = "twoPhaseEulerFoam";
 
-// A fresh case directory of the given files.
-void writeFreshCase(const std::map<std::string, std::string>& files, const fs::path& dir) {
-    fs::remove_all(dir);
-    for (const auto& [relative, text] : files) {
-        fs::create_directories((dir / relative).parent_path());
-        writeFileAtomically(dir / relative, text);
-    }
-}
+const char* kOurs = "granularTwoPhaseFoam";
 
-BenchResult benchOne(const BenchPlan& plan, const std::string& solver, int ranks,
-                     std::ostream& progress, const std::atomic<bool>& stop) {
-    const bool reference = solver == kReference;
+// Runs one solver (ours, or the reference) on a fresh case of the plan.
+BenchResult benchOne(const BenchPlan& plan, bool reference, int ranks, std::ostream& progress,
+                     const std::atomic<bool>& stop) {
     const fs::path dir = plan.workDir / fmt::format("{}-{}rank{}", reference ? "reference" : "ours",
                                                     ranks, ranks == 1 ? "" : "s");
-    writeFreshCase(reference ? twoPhaseEulerCaseFiles(plan.spec) : caseFiles(plan.spec), dir);
+    fs::remove_all(dir);
+    writeCaseFiles(reference ? twoPhaseEulerCaseFiles(plan.spec) : caseFiles(plan.spec), dir);
     RunOptions options;
     options.jobs = 1;
     options.ranks = ranks;
@@ -43,7 +37,7 @@ BenchResult benchOne(const BenchPlan& plan, const std::string& solver, int ranks
     options.progressSeconds = 30;
     const RunSummary summary = runCases({dir}, options, progress, stop);
     BenchResult r;
-    r.solver = reference ? kReference : "granularTwoPhaseFoam";
+    r.solver = reference ? kReference : kOurs;
     r.ranks = ranks;
     r.cells = static_cast<long>(plan.spec.cellsX()) * plan.spec.cellsY();
     r.log = readSolverLog(dir / kSolverLog);
@@ -82,13 +76,12 @@ std::vector<BenchResult> runBenchmark(const BenchPlan& plan, std::ostream& progr
                                       const std::atomic<bool>& stop) {
     std::vector<BenchResult> results;
     for (int ranks : plan.ranks) {
-        for (const std::string& solver : {plan.solver, std::string(kReference)}) {
+        for (const bool reference : {false, true}) {
             if (stop) return results;
             fmt::print(progress, "[collapse bench] {} on {} rank{}, {} cells, to t = {:g} s\n",
-                       solver == kReference ? kReference : "granularTwoPhaseFoam", ranks,
-                       ranks == 1 ? "" : "s", plan.spec.cellsX() * plan.spec.cellsY(),
-                       plan.spec.time.end);
-            results.push_back(benchOne(plan, solver, ranks, progress, stop));
+                       reference ? kReference : kOurs, ranks, ranks == 1 ? "" : "s",
+                       plan.spec.cellsX() * plan.spec.cellsY(), plan.spec.time.end);
+            results.push_back(benchOne(plan, reference, ranks, progress, stop));
         }
     }
     return results;

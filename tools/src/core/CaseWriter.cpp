@@ -216,6 +216,13 @@ std::string firstDifference(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+void writeCaseFiles(const std::map<std::string, std::string>& files, const fs::path& dir) {
+    for (const auto& [relative, text] : files) {
+        fs::create_directories((dir / relative).parent_path());
+        writeFileAtomically(dir / relative, text);
+    }
+}
+
 WriteOutcome writeCase(const CaseSpec& spec, const fs::path& dir) {
     const auto files = caseFiles(spec);
     const fs::path record = dir / kSpecRecord;
@@ -233,10 +240,7 @@ WriteOutcome writeCase(const CaseSpec& spec, const fs::path& dir) {
     }
     const fs::path staging = dir.string() + ".tmp";
     fs::remove_all(staging);
-    for (const auto& [relative, text] : files) {
-        fs::create_directories((staging / relative).parent_path());
-        writeFileAtomically(staging / relative, text);
-    }
+    writeCaseFiles(files, staging);
     fs::rename(staging, dir);  // the case appears whole or not at all
     return WriteOutcome::Written;
 }

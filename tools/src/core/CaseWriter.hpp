@@ -40,6 +40,10 @@ std::string foamField(const CaseSpec& spec, const char* cls, const char* name, c
 // Relative path -> content, for every file of the case.
 std::map<std::string, std::string> caseFiles(const CaseSpec& spec);
 
+// Writes every file of `files` (relative path -> content) under `dir`, each
+// atomically.
+void writeCaseFiles(const std::map<std::string, std::string>& files, const std::filesystem::path& dir);
+
 enum class WriteOutcome { Written, Unchanged };
 
 // Throws InputError when `dir` exists but holds another spec (naming the
