@@ -5,10 +5,10 @@
 # gave when they were recorded, so that a change in the numerics shows.
 #
 # Stated tolerances: solid mass 1e-5 (the paper's figure); L(c = 0.5) at
-# 0.66 s within 25 % of the paper's 11.1 cm: the 5 mm grid is known to fall
-# 20 % short (docs/numerics.md; 2 mm: 7 % long). Pins (recorded at 5 mm with
-# vanLeer01 on c and GAMG on p_rgh, docs/numerics.md): H 1.99 cm, L 8.86 cm
-# within 2 % (they were 1.50 and 8.18 with upwind c).
+# 0.66 s within 10 % of the paper's 11.1 cm (5 mm: +2 %; 2 mm: -7 %,
+# docs/numerics.md). Pins (recorded at 5 mm without the momentum predictor,
+# docs/numerics.md): H 2.49 cm, L 11.32 cm within 2 % (with the predictor
+# they were 1.99 and 8.86; with upwind c 1.50 and 8.18).
 # Usage: regression_test.sh <case2-loose spec> <experiments dir> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -18,6 +18,6 @@ mesh_case "$case_dir"
 run_solver "$case_dir"
 
 collapse validate "$case_dir" --packing loose --experiments "$2" \
-    --tolerance mass=1e-5 --tolerance paper_L=0.25
-check "pinned H(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'H(c=0.5)')" near "0.01991:0.02"
-check "pinned L(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'L(c=0.5)')" near "0.0886:0.02"
+    --tolerance mass=1e-5 --tolerance paper_L=0.10
+check "pinned H(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'H(c=0.5)')" near "0.02486:0.02"
+check "pinned L(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'L(c=0.5)')" near "0.11317:0.02"

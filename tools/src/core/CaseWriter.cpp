@@ -120,7 +120,9 @@ std::string fvSchemes(const CaseSpec& s) {
 }
 
 // GAMG on p_rgh: the pressure solve was half of the instructions with PCG
-// (docs/performance.md).
+// (docs/performance.md). No momentum predictor: it lags the fluid velocity in
+// the drag, and in a dense, viscous packing its velocity fed back through the
+// H operator made the outer iterations diverge (docs/numerics.md).
 std::string fvSolution(const CaseSpec& s) {
     return foamHeader(s, "dictionary", "fvSolution") + fmt::format(
         "solvers\n{{\n"
@@ -130,7 +132,7 @@ std::string fvSolution(const CaseSpec& s) {
         "    \"(Us|Uf)(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-9; relTol 0; }}\n"
         "    \"(k|epsilon)(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
         "}}\n\nPIMPLE\n{{\n    nOuterCorrectors    {};\n    nCorrectors         1;\n"
-        "    nNonOrthogonalCorrectors 0;\n    momentumPredictor   yes;\n"
+        "    nNonOrthogonalCorrectors 0;\n    momentumPredictor   no;\n"
         "    p_rghRefPoint       {};\n    p_rghRefValue       0;\n}}\n",
         static_cast<int>(s.time.outerCorrectors), pressureReferencePoint(s));
 }
