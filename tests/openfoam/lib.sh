@@ -49,15 +49,16 @@ scalar_value() {
     ' "$1"
 }
 
-# diagnostics_column <case> <column name>: last value of a collapseDiagnostics
-# column (a resumed run writes under postProcessing/collapse/<restart time>:
-# the latest one counts)
+# diagnostics_column <case> <column name> [time]: the value of a
+# collapseDiagnostics column at the last row, or at the first row at or after
+# the given time (a resumed run writes under postProcessing/collapse/<restart
+# time>: the latest one counts)
 diagnostics_column() {
     local start
     start=$(ls "$1/postProcessing/collapse" | sort -g | tail -1)
-    awk -v name="$2" '
+    awk -v name="$2" -v at="${3:-}" '
         /^# Time/ { sub(/^# /, ""); n = split($0, h, /\t/); for (i = 1; i <= n; i++) { gsub(/ /, "", h[i]); if (h[i] == name) col = i } }
-        !/^#/ { last = $col }
+        !/^#/ && !found { last = $col; if (at != "" && $1 + 1e-9 >= at + 0) found = 1 }
         END { if (!col) { print "no column " name > "/dev/stderr"; exit 1 } print last }
     ' "$1/postProcessing/collapse/$start/collapseDiagnostics.dat"
 }
