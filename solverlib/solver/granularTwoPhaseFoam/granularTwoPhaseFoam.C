@@ -116,7 +116,7 @@ int main(int argc, char *argv[])
             : 0;
         Info<< "ExecutionTime = " << runTime.elapsedCpuTime() << " s"
             << "  ClockTime = " << runTime.elapsedClockTime() << " s"
-            << "  ETA = " << eta << " s" << nl << endl;
+            << "  ETA = " << label(eta + 0.5) << " s" << nl << endl;
     }
 
     Info<< "End\n" << endl;

@@ -43,14 +43,14 @@ int validateCampaign(const Args& args, Context& ctx) {
         "collapse campaign validate --out DIR --experiments DIR [--cell-size M] "
         "[--dense-cell-size M] [--jobs N] [--cases DIR] [--reference-data DIR]";
     std::string out, experiments;
-    double looseCell = 0.002, denseCell = 0.005;
+    double looseCell = 0.002, denseCell = 0.002;
     CampaignOptions common;
     po::options_description desc("options");
     desc.add_options()
         ("out", po::value(&out)->required(), "campaign folder (runs/, validation-*.txt, report/); a rerun resumes it")
         ("experiments", po::value(&experiments)->required(), "folder of the digitized Rondon et al. (2011) files")
         ("cell-size", po::value(&looseCell)->default_value(looseCell, "0.002"), "grid of Case 2 [m]; the paper's is 0.001")
-        ("dense-cell-size", po::value(&denseCell)->default_value(denseCell, "0.005"), "grid of Case 3 [m] (it diverges at 0.002, docs/numerics.md)");
+        ("dense-cell-size", po::value(&denseCell)->default_value(denseCell, "0.002"), "grid of Case 3 [m]");
     addCampaignOptions(desc, common);
     const auto vm = parseOptions(desc, args, usage, ctx);
     if (!vm) return 0;

@@ -121,6 +121,9 @@ int sensitivityCampaign(const Args& args, Context& ctx) {
     const auto paper = loadPaperValues(fs::path(common.referenceData) / "lee-huang-paper.csv");
     std::vector<std::string> skipped;
     std::vector<Variant> plan = keepParameters(sensitivityPlan(paper, packing, skipped), parameters);
+    // The unrunnable rows are never among --parameters (it refuses them): a
+    // selection leaves them out, so they are not "not run" either.
+    if (!parameters.empty()) skipped.clear();
     plan.insert(plan.begin(), Variant{"base", "base", {}});
     const bool loose = packing == "loose";
     const double t = loose ? 0.66 : 9.0;
