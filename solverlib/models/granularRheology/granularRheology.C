@@ -123,6 +123,29 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::faceStiffness
             stiffness[facei] = (c[n]*pse_[n] - c[o]*pse_[o])/dc;
         }
     }
+
+    // Processor faces are interior faces too: the same secant, with the
+    // neighbour rank's cells
+    forAll(mesh.boundary(), patchi)
+    {
+        if (!mesh.boundary()[patchi].coupled())
+        {
+            continue;
+        }
+        const scalarField cO(c.boundaryField()[patchi].patchInternalField());
+        const scalarField cN(c.boundaryField()[patchi].patchNeighbourField());
+        const scalarField pO(pse_.boundaryField()[patchi].patchInternalField());
+        const scalarField pN(pse_.boundaryField()[patchi].patchNeighbourField());
+        scalarField& patchStiffness = stiffness.boundaryFieldRef()[patchi];
+        forAll(patchStiffness, facei)
+        {
+            const scalar dc = cN[facei] - cO[facei];
+            if (mag(dc) > 1e-9)
+            {
+                patchStiffness[facei] = (cN[facei]*pN[facei] - cO[facei]*pO[facei])/dc;
+            }
+        }
+    }
     return tstiffness;
 }
 

@@ -27,9 +27,15 @@
     surfaceScalarField phisStar("phisStar", solidMobility*Rs + crossMobility*Rf);
     surfaceScalarField phifStar("phifStar", fluidMobility*Rf + crossMobility*Rs);
 
-    // Closed walls: the boundary fluxes are those of the velocity conditions
+    // Closed walls: the boundary fluxes are those of the velocity conditions.
+    // Processor faces are interior faces split between ranks: they keep the
+    // face-system fluxes, or a parallel run would differ from a serial one.
     forAll(mesh.boundary(), patchi)
     {
+        if (mesh.boundary()[patchi].coupled())
+        {
+            continue;
+        }
         phisStar.boundaryFieldRef()[patchi] =
             Us.boundaryField()[patchi] & mesh.Sf().boundaryField()[patchi];
         phifStar.boundaryFieldRef()[patchi] =
