@@ -14,7 +14,7 @@ copy_case "$case_dir" "$case_dir.run"
 mesh_case "$case_dir.run"
 run_solver "$case_dir.run"
 
-mass=$(grep "Solid mass relative change" "$case_dir.run/log.solver" | tail -1 | awk '{print ($NF < 0 ? -$NF : $NF)}')
+mass=$(solid_mass_change "$case_dir.run")
 check "relative solid mass change" "$mass" lt 1e-5
 check "c_max above c_i [-]" "$(diagnostics_column "$case_dir.run" c_max)" gt 0.55305
 check "bed p_d under the column [Pa]" "$(diagnostics_column "$case_dir.run" 'pd_bed(x=0.02)')" gt 10

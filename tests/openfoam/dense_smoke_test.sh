@@ -13,7 +13,7 @@ generate_case "$1" "$case_dir" --set time.end=0.5 --set write_interval=0.5
 mesh_case "$case_dir"
 run_solver "$case_dir"
 
-mass=$(grep "Solid mass relative change" "$case_dir/log.solver" | tail -1 | awk '{print ($NF < 0 ? -$NF : $NF)}')
+mass=$(solid_mass_change "$case_dir")
 check "relative solid mass change" "$mass" lt 1e-5
 c_early=$(diagnostics_column "$case_dir" c_max 0.1)
 c_late=$(diagnostics_column "$case_dir" c_max)

@@ -63,6 +63,11 @@ diagnostics_column() {
     ' "$1/postProcessing/collapse/$start/collapseDiagnostics.dat"
 }
 
+# solid_mass_change <case>: |relative solid mass change| the solver logged last
+solid_mass_change() {
+    grep "Solid mass relative change" "$1/log.solver" | tail -1 | awk '{print ($NF < 0 ? -$NF : $NF)}'
+}
+
 # check <name> <value> <op> <bound>: op is lt, gt, or near with bound "<expected>:<relative tolerance>"
 check() {
     awk -v name="$1" -v v="$2" -v op="$3" -v b="$4" 'BEGIN {

@@ -28,7 +28,7 @@ mesh_case "$base.ranks2"
     -x WM_PROJECT_DIR -x LD_LIBRARY_PATH -x PATH granularTwoPhaseFoam -parallel > log.solver 2>&1) \
     || { tail -30 "$base.ranks2/log.solver"; exit 1; }
 
-mass=$(grep "Solid mass relative change" "$base.ranks2/log.solver" | tail -1 | awk '{print ($NF < 0 ? -$NF : $NF)}')
+mass=$(solid_mass_change "$base.ranks2")
 check "relative solid mass change on 2 ranks" "$mass" lt 1e-5
 for column in 'H(c=0.5)' 'L(c=0.5)' 'H(c=0.1)' 'L(c=0.1)'; do
     serial=$(diagnostics_column "$base.serial" "$column")

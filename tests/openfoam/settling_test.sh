@@ -22,5 +22,5 @@ uf=$(vector_component "$case_dir/0.05/Uf" $middle 2)
 check "solid settling velocity [m/s]" "$us" near "-3.19503e-3:0.005"
 check "fluid return velocity [m/s]" "$uf" near "$(awk -v u="$us" 'BEGIN{print -0.01*u/0.99}'):0.005"
 check "bed pore pressure p_d [Pa]" "$(diagnostics_column "$case_dir" 'pd_bed(x=0.01)')" near "14.33:0.01"
-mass=$(grep "Solid mass relative change" "$case_dir/log.solver" | tail -1 | awk '{print ($NF < 0 ? -$NF : $NF)}')
+mass=$(solid_mass_change "$case_dir")
 check "relative solid mass change" "$mass" lt 1e-10
