@@ -27,6 +27,21 @@ Foam::volScalarField cellField
     );
 }
 
+// d(c p_se)/dc across a face as the secant between its two cells; the
+// interpolated tangent where they hold (nearly) the same c
+Foam::scalar secantStiffness
+(
+    const Foam::scalar cO,
+    const Foam::scalar pseO,
+    const Foam::scalar cN,
+    const Foam::scalar pseN,
+    const Foam::scalar tangent
+)
+{
+    const Foam::scalar dc = cN - cO;
+    return Foam::mag(dc) > 1e-9 ? (cN*pseN - cO*pseO)/dc : tangent;
+}
+
 } // End anonymous namespace
 
 
@@ -117,11 +132,8 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::faceStiffness
     {
         const label o = owner[facei];
         const label n = neighbour[facei];
-        const scalar dc = c[n] - c[o];
-        if (mag(dc) > 1e-9)
-        {
-            stiffness[facei] = (c[n]*pse_[n] - c[o]*pse_[o])/dc;
-        }
+        stiffness[facei] =
+            secantStiffness(c[o], pse_[o], c[n], pse_[n], stiffness[facei]);
     }
 
     // Processor faces are interior faces too: the same secant, with the
@@ -139,11 +151,10 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::faceStiffness
         scalarField& patchStiffness = stiffness.boundaryFieldRef()[patchi];
         forAll(patchStiffness, facei)
         {
-            const scalar dc = cN[facei] - cO[facei];
-            if (mag(dc) > 1e-9)
-            {
-                patchStiffness[facei] = (cN[facei]*pN[facei] - cO[facei]*pO[facei])/dc;
-            }
+            patchStiffness[facei] = secantStiffness
+            (
+                cO[facei], pO[facei], cN[facei], pN[facei], patchStiffness[facei]
+            );
         }
     }
     return tstiffness;
