@@ -93,6 +93,9 @@ TEST(CaseSpec, OutOfRangeValuesNameKeyAndRange) {
     EXPECT_NE(errorOf(loose, {"tau_c=0"}).find("turbulence.tau_c = 0 is out of range: allowed > 0"),
               std::string::npos);
     EXPECT_NE(errorOf(loose, {"b"}).find("--set b: expected key=value"), std::string::npos);
+    EXPECT_NE(errorOf(loose, {"mixture_predictor=2"})
+                  .find("time.mixture_predictor = 2 is out of range: allowed 0 or 1"),
+              std::string::npos);
 }
 
 TEST(CaseWriter, SameSpecSameBytesAndANoOpSecondTime) {
@@ -130,6 +133,15 @@ TEST(CaseWriter, DictionariesCarryTheSpecValues) {
     EXPECT_NE(files.at("system/setFieldsDict").find("volScalarFieldValue c 0.58 )"), std::string::npos);
     EXPECT_NE(files.at("system/blockMeshDict").find("(150 50 1)"), std::string::npos);
     EXPECT_NE(files.at("system/controlDict").find("endTime         12;"), std::string::npos);
+}
+
+TEST(CaseWriter, MixturePredictorSwitchesPredictorAndSimplecTogether) {
+    const auto on = gc::caseFiles(gc::readCaseSpec(kCases / "case2-loose.ini", {}));
+    EXPECT_NE(on.at("system/fvSolution").find("momentumPredictor   yes;"), std::string::npos);
+    EXPECT_NE(on.at("system/fvSolution").find("consistent          yes;"), std::string::npos);
+    const auto off = gc::caseFiles(gc::readCaseSpec(kCases / "case2-loose.ini", {"mixture_predictor=0"}));
+    EXPECT_NE(off.at("system/fvSolution").find("momentumPredictor   no;"), std::string::npos);
+    EXPECT_NE(off.at("system/fvSolution").find("consistent          no;"), std::string::npos);
 }
 
 TEST(CaseWriter, TurbulenceModelAndItsFields) {

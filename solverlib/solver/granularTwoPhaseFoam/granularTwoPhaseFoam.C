@@ -16,8 +16,10 @@ Description
       1. solid mass (Eq. 3) with the elastic pressure implicit in c,
       2. closures at the new state,
       3. momentum matrices of both phases without drag and face forces,
+         and the mixture predictor (viscous operator implicit),
       4. drag eliminated on faces, pore-pressure equation from the
-         divergence-free mixture flux, face fluxes, cell velocities,
+         divergence-free mixture flux (SIMPLEC), face fluxes, cell
+         velocities,
       5. k and epsilon of the fluid (when turbulent).
 
     Fields: c, Us, Uf, p_rgh (= p - rho_f g.x, the dynamic pore pressure
@@ -89,7 +91,8 @@ int main(int argc, char *argv[])
             // 2. Drag and solid stress at the new concentration
             #include "updateClosures.H"
 
-            // 3. Momentum, Eqs. (2) and (4), without drag and face forces
+            // 3. Momentum, Eqs. (2) and (4), without drag and face forces;
+            //    mixture predictor
             #include "momentumEqns.H"
             #include "faceCoefficients.H"
 

@@ -37,8 +37,29 @@ UfEqn.relax();
 
 if (pimple.momentumPredictor())
 {
-    // Predictors with the drag implicit in the own velocity only; they give
-    // the matrices' H operators better velocities to act on
-    solve(UsEqn + fvm::Sp(K, Us) == K*Uf + reconstruct(solidForces));
-    solve(UfEqn + fvm::Sp(K, Uf) == K*Us + reconstruct(fluidForces));
+    // Mixture predictor, in residual form. Where the drag locks the phases
+    // together the slow mode of the outer loop is the mixture's: without a
+    // predictor its viscous operator acts only through UsEqn.H() of the last
+    // iteration, one Jacobi sweep per iteration, and the sweep's contraction
+    // A_visc/(A_visc + rho/dt) tends to 1 as the grid is refined
+    // (docs/numerics.md). Sum of Eqs. (2) and (4), in which the drag
+    // cancels, implicit in the solid operator, with the fluid operator's
+    // diagonal Af standing in for its matrix on the left:
+    //   L_s(W) + Af W = F_s + F_f + Af u_s - L_f(u_f)
+    // At convergence the right side is L_s(u_s) + Af u_s, so W = u_s: the
+    // predictor only moves the velocities the H operators act on, and the
+    // face system of pEqn.H (SIMPLEC, PIMPLE consistent) sets the fluxes.
+    // Both phases get the mixture increment W - u_s: their slip is kept.
+    // (A solid-only predictor, drag implicit against a lagged fluid, answers
+    // a force with 1/K instead of (1 - c)^2/K and diverged in Case 3.)
+    const volScalarField AfDiag("AfDiag", UfEqn.A());
+    const volVectorField UsCurrent("UsCurrent", Us);
+    solve
+    (
+        UsEqn + fvm::Sp(AfDiag, Us)
+     == reconstruct(solidForces + fluidForces)
+      + AfDiag*UsCurrent - (UfEqn & Uf)
+    );
+    Uf += Us - UsCurrent;
+    Uf.correctBoundaryConditions();
 }

@@ -27,6 +27,27 @@
     surfaceScalarField phisStar("phisStar", solidMobility*Rs + crossMobility*Rf);
     surfaceScalarField phifStar("phifStar", fluidMobility*Rf + crossMobility*Rs);
 
+    // Response of each phase's flux to -snGrad(p_d)|S_f|
+    surfaceScalarField Ds("Ds", solidMobility*cf + crossMobility*(1 - cf));
+    surfaceScalarField Df("Df", fluidMobility*(1 - cf) + crossMobility*cf);
+
+    if (pimple.consistent())
+    {
+        // SIMPLEC: the change of p_d from the predictor's acts through the
+        // diagonals without their neighbour sums, as if the neighbours moved
+        // with the cell (they do, under the implicit viscous operator of the
+        // predictor); the predictor's p_d keeps the full diagonals
+        const surfaceScalarField Asc(fvc::interpolate(As - UsEqn.H1()));
+        const surfaceScalarField Afc(fvc::interpolate(Af - UfEqn.H1()));
+        const surfaceScalarField Detc(Asc*Afc + Kf*(Asc + Afc));
+        const surfaceScalarField DsC(((Afc + Kf)*cf + Kf*(1 - cf))/Detc);
+        const surfaceScalarField DfC(((Asc + Kf)*(1 - cf) + Kf*cf)/Detc);
+        phisStar += (DsC - Ds)*snGradPdMagSf;
+        phifStar += (DfC - Df)*snGradPdMagSf;
+        Ds = DsC;
+        Df = DfC;
+    }
+    const surfaceScalarField Dp("Dp", cf*Ds + (1 - cf)*Df);
     // Closed walls: the boundary fluxes are those of the velocity conditions.
     // Processor faces are interior faces split between ranks: they keep the
     // face-system fluxes, or a parallel run would differ from a serial one.
@@ -42,10 +63,6 @@
             Uf.boundaryField()[patchi] & mesh.Sf().boundaryField()[patchi];
     }
 
-    // Response of each phase's flux to -snGrad(p_d)|S_f|
-    const surfaceScalarField Ds("Ds", solidMobility*cf + crossMobility*(1 - cf));
-    const surfaceScalarField Df("Df", fluidMobility*(1 - cf) + crossMobility*cf);
-    const surfaceScalarField Dp("Dp", cf*Ds + (1 - cf)*Df);
     const surfaceScalarField phiStar("phiStar", cf*phisStar + (1 - cf)*phifStar);
 
     while (pimple.correctNonOrthogonal())

@@ -57,6 +57,7 @@ const std::vector<NumericKey>& numericKeys() {
         {"time.max_delta_t", [](CaseSpec& s) -> double& { return s.time.maxDeltaT; }},
         {"time.min_delta_t", [](CaseSpec& s) -> double& { return s.time.minDeltaT; }},
         {"time.outer_correctors", [](CaseSpec& s) -> double& { return s.time.outerCorrectors; }},
+        {"time.mixture_predictor", [](CaseSpec& s) -> double& { return s.time.mixturePredictor; }},
         {"regularisation.DSmall", [](CaseSpec& s) -> double& { return s.regularisation.DSmall; }},
         {"regularisation.nuMax", [](CaseSpec& s) -> double& { return s.regularisation.nuMax; }},
         {"regularisation.cGap", [](CaseSpec& s) -> double& { return s.regularisation.cGap; }},
@@ -179,6 +180,8 @@ void validate(const CaseSpec& s, const std::string& where) {
             "> min_delta_t > 0");
     require(t.outerCorrectors >= 1 && t.outerCorrectors == std::floor(t.outerCorrectors), where,
             "time.outer_correctors", t.outerCorrectors, "a whole number >= 1");
+    require(t.mixturePredictor == 0 || t.mixturePredictor == 1, where, "time.mixture_predictor",
+            t.mixturePredictor, "0 or 1");
     const auto& r = s.regularisation;
     require(r.DSmall > 0, where, "regularisation.DSmall", r.DSmall, "> 0");
     require(r.nuMax > 0, where, "regularisation.nuMax", r.nuMax, "> 0");

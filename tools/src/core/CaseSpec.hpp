@@ -35,6 +35,7 @@ struct CaseSpec {
         double maxDeltaT = 1e-3;
         double minDeltaT = 1e-8;
         double outerCorrectors = 3;
+        double mixturePredictor = 1;  // 1: mixture predictor + SIMPLEC, 0: neither
     } time;
     struct Regularisation {
         double DSmall = 1e-6;

@@ -120,10 +120,12 @@ std::string fvSchemes(const CaseSpec& s) {
 }
 
 // GAMG on p_rgh: the pressure solve was half of the instructions with PCG
-// (docs/performance.md). No momentum predictor: it lags the fluid velocity in
-// the drag, and in a dense, viscous packing its velocity fed back through the
-// H operator made the outer iterations diverge (docs/numerics.md).
+// (docs/performance.md). The mixture momentum predictor with SIMPLEC
+// (consistent): the outer loop converges in 3 iterations; without the
+// predictor it converged ever more slowly as the grid was refined
+// (docs/numerics.md). time.mixture_predictor = 0 turns both off.
 std::string fvSolution(const CaseSpec& s) {
+    const char* predictor = s.time.mixturePredictor == 1 ? "yes" : "no";
     return foamHeader(s, "dictionary", "fvSolution") + fmt::format(
         "solvers\n{{\n"
         "    \"c(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
@@ -132,9 +134,11 @@ std::string fvSolution(const CaseSpec& s) {
         "    \"(Us|Uf)(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-9; relTol 0; }}\n"
         "    \"(k|epsilon)(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
         "}}\n\nPIMPLE\n{{\n    nOuterCorrectors    {};\n    nCorrectors         1;\n"
-        "    nNonOrthogonalCorrectors 0;\n    momentumPredictor   no;\n"
+        "    nNonOrthogonalCorrectors 0;\n    momentumPredictor   {};\n"
+        "    consistent          {};\n"
         "    p_rghRefPoint       {};\n    p_rghRefValue       0;\n}}\n",
-        static_cast<int>(s.time.outerCorrectors), pressureReferencePoint(s));
+        static_cast<int>(s.time.outerCorrectors), predictor, predictor,
+        pressureReferencePoint(s));
 }
 
 std::string granularProperties(const CaseSpec& s) {
