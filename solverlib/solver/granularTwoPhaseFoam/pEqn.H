@@ -90,7 +90,18 @@
     // For the next solid mass solve: the consolidation mobility, and the
     // solid flux without its (so estimated) elastic share
     solidFaceMobility = consolidationMobility;
-    phisNonElastic = phis - consolidationMobility*elasticForces;
+    if (pimple.consistent())
+    {
+        // The pressure increment acts through other diagonals than the
+        // forces, so the solid flux answers a solid force F (with c u_s +
+        // (1 - c) u_f = 0 across the face) by Ms F - Ds (c Ms + (1 - c) Mx)
+        // F / Dp; with the standard diagonals this is consolidationMobility
+        // exactly, and the elastic share taken out below must be this one,
+        // or the rest of it lands, explicit, in phisNonElastic
+        solidFaceMobility =
+            solidMobility - Ds*(cf*solidMobility + (1 - cf)*crossMobility)/Dp;
+    }
+    phisNonElastic = phis - solidFaceMobility*elasticForces;
 
     p = p_rgh + rhoF*(g & mesh.C());
 }
