@@ -54,6 +54,10 @@ add_test(NAME openfoam.solver.parallelMatchesSerial
         ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_TEST_CASES}/solver)
 set_tests_properties(openfoam.solver.parallelMatchesSerial PROPERTIES
     ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)
+add_test(NAME openfoam.solver.outerLoopConverges
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outer_loop_test.sh
+        ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_TEST_CASES}/solver)
+set_tests_properties(openfoam.solver.outerLoopConverges PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
 add_test(NAME openfoam.solver.denseDilatancySmoke
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dense_smoke_test.sh
         ${PROJECT_SOURCE_DIR}/cases/case3-dense.ini ${GC_TEST_CASES}/solver)
