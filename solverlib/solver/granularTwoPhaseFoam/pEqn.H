@@ -2,7 +2,8 @@
 // (faceCoefficients.H), the flux of each phase is linear in snGrad(p_d);
 // the mixture flux c u_s + (1 - c) u_f must be divergence-free (sum of
 // Eqs. 1 and 3 for incompressible phases), which gives the pressure
-// equation. Cell velocities are reconstructed from the face fluxes.
+// equation (SIMPLEC with the mixture predictor of momentumEqns.H). Cell
+// velocities are reconstructed from the face fluxes.
 {
     // Everything but the pore pressure, as R . S_f per face. ddtCorr puts the
     // old face flux, not the interpolated old cell velocity, in the time
@@ -48,6 +49,7 @@
         Df = DfC;
     }
     const surfaceScalarField Dp("Dp", cf*Ds + (1 - cf)*Df);
+
     // Closed walls: the boundary fluxes are those of the velocity conditions.
     // Processor faces are interior faces split between ranks: they keep the
     // face-system fluxes, or a parallel run would differ from a serial one.
