@@ -9,12 +9,33 @@ const volScalarField Af("Af", UfEqn.A());
 const surfaceScalarField Asf("Asf", fvc::interpolate(As));
 const surfaceScalarField Aff("Aff", fvc::interpolate(Af));
 const surfaceScalarField Kf("Kf", fvc::interpolate(K));
-const surfaceScalarField Det("Det", Asf*Aff + Kf*(Asf + Aff));
 
-// Solid face velocity per unit solid face force: with the drag eliminated
-const surfaceScalarField solidMobility("solidMobility", (Aff + Kf)/Det);
-const surfaceScalarField crossMobility("crossMobility", Kf/Det);
-const surfaceScalarField fluidMobility("fluidMobility", (Asf + Kf)/Det);
+// Face velocity of each phase per unit face force, with the drag eliminated,
+// for the face diagonals as, af: the standard ones here, the SIMPLEC ones
+// in pEqn.H
+struct faceMobilities
+{
+    surfaceScalarField solid;  // solid velocity per solid force
+    surfaceScalarField cross;  // each phase's velocity per the other's force
+    surfaceScalarField fluid;  // fluid velocity per fluid force
+};
+auto eliminateDrag = [&Kf](const surfaceScalarField& as, const surfaceScalarField& af)
+{
+    const surfaceScalarField det(as*af + Kf*(as + af));
+    return faceMobilities{(af + Kf)/det, Kf/det, (as + Kf)/det};
+};
+
+// Response of the solid and of the fluid face flux to -snGrad(p_d)|S_f|
+auto solidPressureResponse = [&cf](const faceMobilities& m)
+{
+    return m.solid*cf + m.cross*(1 - cf);
+};
+auto fluidPressureResponse = [&cf](const faceMobilities& m)
+{
+    return m.fluid*(1 - cf) + m.cross*cf;
+};
+
+const faceMobilities mobility(eliminateDrag(Asf, Aff));
 
 // Solid face velocity per unit solid face force when the fluid must make
 // room for it (c u_s + (1 - c) u_f = 0 across the face): from the 2x2 system,

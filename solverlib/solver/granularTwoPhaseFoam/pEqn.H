@@ -25,12 +25,14 @@
       + fluidBodyForces
     );
 
-    surfaceScalarField phisStar("phisStar", solidMobility*Rs + crossMobility*Rf);
-    surfaceScalarField phifStar("phifStar", fluidMobility*Rf + crossMobility*Rs);
+    surfaceScalarField phisStar("phisStar", mobility.solid*Rs + mobility.cross*Rf);
+    surfaceScalarField phifStar("phifStar", mobility.fluid*Rf + mobility.cross*Rs);
 
     // Response of each phase's flux to -snGrad(p_d)|S_f|
-    surfaceScalarField Ds("Ds", solidMobility*cf + crossMobility*(1 - cf));
-    surfaceScalarField Df("Df", fluidMobility*(1 - cf) + crossMobility*cf);
+    const surfaceScalarField DsStandard(solidPressureResponse(mobility));
+    const surfaceScalarField DfStandard(fluidPressureResponse(mobility));
+    surfaceScalarField Ds("Ds", DsStandard);
+    surfaceScalarField Df("Df", DfStandard);
 
     if (pimple.consistent())
     {
@@ -38,15 +40,18 @@
         // diagonals without their neighbour sums, as if the neighbours moved
         // with the cell (they do, under the implicit viscous operator of the
         // predictor); the predictor's p_d keeps the full diagonals
-        const surfaceScalarField Asc(fvc::interpolate(As - UsEqn.H1()));
-        const surfaceScalarField Afc(fvc::interpolate(Af - UfEqn.H1()));
-        const surfaceScalarField Detc(Asc*Afc + Kf*(Asc + Afc));
-        const surfaceScalarField DsC(((Afc + Kf)*cf + Kf*(1 - cf))/Detc);
-        const surfaceScalarField DfC(((Asc + Kf)*(1 - cf) + Kf*cf)/Detc);
-        phisStar += (DsC - Ds)*snGradPdMagSf;
-        phifStar += (DfC - Df)*snGradPdMagSf;
-        Ds = DsC;
-        Df = DfC;
+        const faceMobilities simplec
+        (
+            eliminateDrag
+            (
+                fvc::interpolate(As - UsEqn.H1()),
+                fvc::interpolate(Af - UfEqn.H1())
+            )
+        );
+        Ds = solidPressureResponse(simplec);
+        Df = fluidPressureResponse(simplec);
+        phisStar += (Ds - DsStandard)*snGradPdMagSf;
+        phifStar += (Df - DfStandard)*snGradPdMagSf;
     }
     const surfaceScalarField Dp("Dp", cf*Ds + (1 - cf)*Df);
 
@@ -96,12 +101,12 @@
     {
         // The pressure increment acts through other diagonals than the
         // forces, so the solid flux answers a solid force F (with c u_s +
-        // (1 - c) u_f = 0 across the face) by Ms F - Ds (c Ms + (1 - c) Mx)
-        // F / Dp; with the standard diagonals this is consolidationMobility
-        // exactly, and the elastic share taken out below must be this one,
-        // or the rest of it lands, explicit, in phisNonElastic
-        solidFaceMobility =
-            solidMobility - Ds*(cf*solidMobility + (1 - cf)*crossMobility)/Dp;
+        // (1 - c) u_f = 0 across the face) by Ms F - Ds DsStandard F / Dp;
+        // with the standard diagonals this is consolidationMobility exactly
+        // (kept there: its closed form does not cancel), and the elastic
+        // share taken out below must be this one, or the rest of it lands,
+        // explicit, in phisNonElastic
+        solidFaceMobility = mobility.solid - Ds*DsStandard/Dp;
     }
     phisNonElastic = phis - solidFaceMobility*elasticForces;
 
