@@ -30,6 +30,20 @@ double elasticPressureDerivative(double c, const ModelParameters& p) {
                   + power * std::sin(phase) * kPi / span);
 }
 
+double elasticConcentration(double pse, const ModelParameters& p) {
+    if (!(pse > 0.0)) return p.c0;
+    if (pse > elasticPressure(p.crcp, p)) {
+        throw std::domain_error("elasticConcentration: p_se above its value at c_rcp (Eq. 13)");
+    }
+    // Eq. (13) increases monotonically on [c_o, c_rcp]: bisection to round-off.
+    double lo = p.c0, hi = p.crcp;
+    for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (elasticPressure(mid, p) < pse ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
 double rheologicalPressure(double c, double D, const ModelParameters& p, const Material& m) {
     if (!(c < p.cc)) throw std::domain_error("rheologicalPressure: c must be < c_c (Eq. 16)");
     // Eq. (16)

@@ -18,6 +18,11 @@ double elasticPressure(double c, const ModelParameters& p);
 // speed sqrt(dp/dc / rho_s) and the implicit solid-pressure diffusion.
 double elasticPressureDerivative(double c, const ModelParameters& p);
 
+// The concentration at which Eq. (13) gives p_se (the inverse of
+// elasticPressure on [c_o, c_rcp]): c_o for p_se <= 0. Throws
+// std::domain_error above the pressure at c_rcp.
+double elasticConcentration(double pse, const ModelParameters& p);
+
 // Rheological pressure, Eq. (16) [Pa]; requires c < c_c.
 double rheologicalPressure(double c, double D, const ModelParameters& p, const Material& m);
 

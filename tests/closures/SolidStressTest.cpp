@@ -51,6 +51,23 @@ TEST(ElasticPressure, DerivativeMatchesFiniteDifference) {
     }
 }
 
+TEST(ElasticConcentration, InvertsEq13) {
+    // The dense column's hand value above, backwards
+    EXPECT_NEAR(cl::elasticConcentration(259807.6211, kTable1), 0.58, 1e-10);  // the value to 1e-4 Pa
+    // The load under 1 mm of a dry pile, rho_s g 1e-3 = 24.5 Pa: to leading
+    // order in x = c - c_o, K x^1.5 (pi x / 0.09)^2 / 2 = 24.5 Pa, x = 2.07e-3
+    const double c = cl::elasticConcentration(24.525, kTable1);
+    EXPECT_NEAR(c - 0.55, 2.07e-3, 0.01e-3);
+    EXPECT_NEAR(cl::elasticPressure(c, kTable1), 24.525, 1e-9);
+    for (double ci : {0.5501, 0.553, 0.56, 0.6, 0.639}) {
+        EXPECT_NEAR(cl::elasticConcentration(cl::elasticPressure(ci, kTable1), kTable1), ci, 1e-12)
+            << ci;
+    }
+    EXPECT_DOUBLE_EQ(cl::elasticConcentration(0.0, kTable1), 0.55);
+    EXPECT_DOUBLE_EQ(cl::elasticConcentration(-1.0, kTable1), 0.55);
+    EXPECT_THROW(cl::elasticConcentration(1e8, kTable1), std::domain_error);
+}
+
 TEST(RheologicalPressure, HandValue) {
     // 2 b^2 c / (c_c - c)^2 (rho_f nu_f + 2 a rho_s d^2 D) D at c = 0.5, D = 1
     EXPECT_NEAR(cl::rheologicalPressure(0.5, 1.0, kTable1, kCase2), 6.72544983, 1e-7);

@@ -3,6 +3,7 @@
 #include "core/CaseSpec.hpp"
 #include "core/CaseWriter.hpp"
 #include "core/Errors.hpp"
+#include "closures/SolidStress.hpp"
 
 #include <gtest/gtest.h>
 
@@ -93,6 +94,11 @@ TEST(CaseSpec, OutOfRangeValuesNameKeyAndRange) {
     EXPECT_NE(errorOf(loose, {"tau_c=0"}).find("turbulence.tau_c = 0 is out of range: allowed > 0"),
               std::string::npos);
     EXPECT_NE(errorOf(loose, {"b"}).find("--set b: expected key=value"), std::string::npos);
+    EXPECT_NE(errorOf(loose, {"pile_slope=0.1"})
+                  .find("geometry.pile_slope = 0.1 is out of range: allowed 0 (the column) or > "
+                        "column_height / tank_length"),
+              std::string::npos)
+        << errorOf(loose, {"pile_slope=0.1"});
     EXPECT_NE(errorOf(loose, {"mixture_predictor=2"})
                   .find("time.mixture_predictor = 2 is out of range: allowed 0 or 1"),
               std::string::npos);
@@ -154,4 +160,28 @@ TEST(CaseWriter, TurbulenceModelAndItsFields) {
               std::string::npos);
     EXPECT_NE(turbulent.at("0/k").find("internalField   uniform 2e-08;"), std::string::npos);
     EXPECT_EQ(turbulent.count("0/epsilon"), 1u);
+}
+
+TEST(CaseWriter, StaticPileCarriesItsWeightCellByCell) {
+    // Pile of 3 cm at the wall, slope 0.3, cells of 2 mm: the cell at the
+    // bed by the wall lies 3 cm - 0.3 mm - 1 mm = 28.7 mm below the surface
+    const auto spec = gc::readCaseSpec(kCases / "static-pile.ini", {});
+    const auto c = gc::pileConcentration(spec);
+    ASSERT_EQ(c.size(), 150u * 50u);
+    const double weight = (2500.0 - 1.0) * 9.81;
+    EXPECT_NEAR(gc::closures::elasticPressure(c[0], spec.model), weight * 0.0287, 1e-6);
+    // Row 0 ends where h(x) = 1 mm, x = 9.67 cm: cells 0..47 are in, 48 is not
+    EXPECT_GT(c[47], spec.model.c0);
+    EXPECT_DOUBLE_EQ(c[48], 0.0);
+    // x fastest: cell (i = 0, j = 1) is 2 mm higher, 2 mm less deep
+    EXPECT_NEAR(gc::closures::elasticPressure(c[150], spec.model), weight * 0.0267, 1e-6);
+    EXPECT_DOUBLE_EQ(c[150 * 15], 0.0);  // y = 31 mm, above the pile
+    const auto files = gc::caseFiles(spec);
+    EXPECT_NE(files.at("0/c").find("internalField   nonuniform List<scalar>\n7500\n("),
+              std::string::npos);
+    EXPECT_NE(files.at("system/setFieldsDict").find("regions ( );"), std::string::npos);
+    // The column cases keep setFields' box
+    const auto column = gc::caseFiles(gc::readCaseSpec(kCases / "case1-dry.ini", {}));
+    EXPECT_NE(column.at("0/c").find("internalField   uniform 0;"), std::string::npos);
+    EXPECT_NE(column.at("system/setFieldsDict").find("boxToCell"), std::string::npos);
 }

@@ -48,6 +48,7 @@ const std::vector<NumericKey>& numericKeys() {
         {"geometry.column_width", [](CaseSpec& s) -> double& { return s.geometry.columnWidth; }},
         {"geometry.column_height", [](CaseSpec& s) -> double& { return s.geometry.columnHeight; }},
         {"geometry.c_i", [](CaseSpec& s) -> double& { return s.geometry.ci; }},
+        {"geometry.pile_slope", [](CaseSpec& s) -> double& { return s.geometry.pileSlope; }},
         {"mesh.cell_size", [](CaseSpec& s) -> double& { return s.cellSize; }},
         {"time.end", [](CaseSpec& s) -> double& { return s.time.end; }},
         {"time.write_interval", [](CaseSpec& s) -> double& { return s.time.writeInterval; }},
@@ -167,6 +168,9 @@ void validate(const CaseSpec& s, const std::string& where) {
             g.columnWidth, "0 < width < tank_length");
     require(g.columnHeight > 0 && g.columnHeight < g.tankHeight, where, "geometry.column_height",
             g.columnHeight, "0 < height < tank_height");
+    require(g.pileSlope == 0 || (g.pileSlope > 0 && g.columnHeight < g.pileSlope * g.tankLength),
+            where, "geometry.pile_slope", g.pileSlope,
+            "0 (the column) or > column_height / tank_length (the pile ends inside the tank)");
     require(s.cellSize > 0 && isMultiple(g.tankLength, s.cellSize) && isMultiple(g.tankHeight, s.cellSize),
             where, "mesh.cell_size", s.cellSize, "> 0, dividing tank_length and tank_height");
     const auto& t = s.time;

@@ -24,6 +24,10 @@ struct CaseSpec {
         double columnWidth = 0.06;
         double columnHeight = 0.048;
         double ci = 0.553;
+        // 0: the column of Table 2. > 0: instead, a pile at rest of height
+        // column_height at the left wall and this slope, with c from Eq. (13)
+        // at the lithostatic load (the static-balance benchmark).
+        double pileSlope = 0;
     } geometry;
     double cellSize = 0.002;
     struct Time {

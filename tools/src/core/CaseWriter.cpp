@@ -3,6 +3,8 @@
 #include "core/Errors.hpp"
 #include "core/Table.hpp"
 
+#include "closures/SolidStress.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -58,12 +60,37 @@ std::string gravityField(const CaseSpec& s) {
                        -s.material.g);
 }
 
-std::string foamField(const CaseSpec& s, const char* cls, const char* name, const char* dims,
-                  const char* value, const std::string& patches) {
+namespace {
+
+std::string fieldWithInternal(const CaseSpec& s, const char* cls, const char* name,
+                              const char* dims, const std::string& internalField,
+                              const std::string& patches) {
     return foamHeader(s, cls, name) + fmt::format(
-        "dimensions      {};\ninternalField   uniform {};\nboundaryField\n{{\n{}"
+        "dimensions      {};\ninternalField   {};\nboundaryField\n{{\n{}"
         "    frontAndBack {{ type empty; }}\n}}\n",
-        dims, value, patches);
+        dims, internalField, patches);
+}
+
+}  // namespace
+
+std::string foamField(const CaseSpec& s, const char* cls, const char* name, const char* dims,
+                      const char* value, const std::string& patches) {
+    return fieldWithInternal(s, cls, name, dims, fmt::format("uniform {}", value), patches);
+}
+
+std::vector<double> pileConcentration(const CaseSpec& s) {
+    const auto& g = s.geometry;
+    const double weight = (s.material.rhoS - s.material.rhoF) * s.material.g;
+    std::vector<double> c;
+    c.reserve(static_cast<std::size_t>(s.cellsX()) * s.cellsY());
+    for (int j = 0; j < s.cellsY(); ++j) {
+        for (int i = 0; i < s.cellsX(); ++i) {
+            const double depth =
+                g.columnHeight - g.pileSlope * (i + 0.5) * s.cellSize - (j + 0.5) * s.cellSize;
+            c.push_back(depth > 0 ? closures::elasticConcentration(weight * depth, s.model) : 0.0);
+        }
+    }
+    return c;
 }
 
 namespace {
@@ -100,9 +127,27 @@ std::string controlDict(const CaseSpec& s) {
         fmt::join(s.bedProbes, " "));
 }
 
+// The column is set by setFields on a zero c; a pile is written into 0/c
+// and setFields leaves it alone.
 std::string setFieldsDict(const CaseSpec& s) {
+    if (s.geometry.pileSlope > 0) {
+        return foamHeader(s, "dictionary", "setFieldsDict") +
+               "// The pile is in 0/c (collapse generate).\ndefaultFieldValues ( );\nregions ( );\n";
+    }
     return columnSetFieldsDict(s, "volScalarFieldValue c 0",
                                fmt::format("volScalarFieldValue c {:.10g}", s.geometry.ci));
+}
+
+std::string concentrationField(const CaseSpec& s) {
+    const char* patches = "    \".*\" { type zeroGradient; }\n";
+    if (s.geometry.pileSlope == 0) {
+        return foamField(s, "volScalarField", "c", "[0 0 0 0 0 0 0]", "0", patches);
+    }
+    const auto c = pileConcentration(s);
+    return fieldWithInternal(
+        s, "volScalarField", "c", "[0 0 0 0 0 0 0]",
+        fmt::format("nonuniform List<scalar>\n{}\n(\n{:.10g}\n)", c.size(), fmt::join(c, "\n")),
+        patches);
 }
 
 // c is advected with the bounded vanLeer01 scheme: upwind's numerical
@@ -194,7 +239,7 @@ std::map<std::string, std::string> caseFiles(const CaseSpec& s) {
         {"system/fvSolution", fvSolution(s)},
         {"constant/g", gravityField(s)},
         {"constant/granularProperties", granularProperties(s)},
-        {"0/c", foamField(s, "volScalarField", "c", "[0 0 0 0 0 0 0]", "0", scalarPatches)},
+        {"0/c", concentrationField(s)},
         {"0/p_rgh", foamField(s, "volScalarField", "p_rgh", "[1 -1 -2 0 0 0 0]", "0", scalarPatches)},
         // Sect. 2.4: solid no-slip at the bed, slip on the side walls; fluid
         // no-slip (laminar) on bed and walls; rigid lid, slip.

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace gc {
 
@@ -36,6 +37,12 @@ std::string gravityField(const CaseSpec& spec);
 // walls (frontAndBack is added, empty).
 std::string foamField(const CaseSpec& spec, const char* cls, const char* name, const char* dims,
                       const char* value, const std::string& patches);
+
+// c of the static pile (geometry.pile_slope > 0), cell by cell in blockMesh's
+// order (x fastest): Eq. (13) inverted at the lithostatic load (rho_s -
+// rho_f) g depth of the cell centre below h(x) = column_height - pile_slope x;
+// 0 above the pile.
+std::vector<double> pileConcentration(const CaseSpec& spec);
 
 // Relative path -> content, for every file of the case.
 std::map<std::string, std::string> caseFiles(const CaseSpec& spec);

@@ -25,9 +25,13 @@ int generate(const Args& args, Context& ctx) {
 
     const CaseSpec caseSpec = readCaseSpec(spec, overrides);
     const auto outcome = writeCase(caseSpec, out);
-    fmt::print(ctx.out, "{} {} ({} x {} cells of {:g} m, c_i = {:g}, tau_p model {})\n",
+    const auto& g = caseSpec.geometry;
+    const std::string deposit = g.pileSlope > 0
+        ? fmt::format("a pile at rest, slope {:g}", g.pileSlope)
+        : fmt::format("c_i = {:g}", g.ci);
+    fmt::print(ctx.out, "{} {} ({} x {} cells of {:g} m, {}, tau_p model {})\n",
                outcome == WriteOutcome::Written ? "wrote" : "unchanged", out, caseSpec.cellsX(),
-               caseSpec.cellsY(), caseSpec.cellSize, caseSpec.geometry.ci,
+               caseSpec.cellsY(), caseSpec.cellSize, deposit,
                gc::closures::toString(caseSpec.responseTimeModel));
     return 0;
 }
