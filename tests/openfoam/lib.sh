@@ -79,3 +79,18 @@ check() {
         exit !ok
     }'
 }
+
+# Largest "deltaT = x" the solver chose, and largest Courant number it
+# printed, over the whole log of case $1
+max_delta_t() {
+    awk '/^deltaT = /{ if ($3 > m) m = $3 } END { printf "%.10g\n", m }' "$1/log.solver"
+}
+max_courant() {
+    awk '/^Courant Number max:/{ if ($4 > m) m = $4 } END { printf "%.10g\n", m }' "$1/log.solver"
+}
+
+# Largest distance of a diagnostics time of case $1 from a multiple of $2
+diagnostics_time_offset() {
+    awk -v dt="$2" '!/^#/ { k = $1 / dt; r = k - int(k + 0.5); if (r < 0) r = -r; if (r * dt > m) m = r * dt }
+        END { printf "%.3g\n", m + 0 }' "$1"/postProcessing/collapse/*/collapseDiagnostics.dat
+}

@@ -43,6 +43,7 @@ Usage
 #include "particleResponseTime.H"
 #include "fluidTurbulence.H"
 #include "faceReconstruction.H"
+#include "timeStepLanding.H"
 
 #include <cmath>
 

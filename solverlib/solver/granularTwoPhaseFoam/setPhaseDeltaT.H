@@ -1,5 +1,7 @@
 // Adjusts the time step to the Courant limits: maxCo for both phases
-// everywhere, maxCoDense for the solid where c > c_o (controlDict).
+// everywhere, maxCoDense for the solid where c > c_o (controlDict), and
+// lands on the write and diagnostics times by shortening steps only
+// (timeStepLanding.H: OpenFOAM's landing stretched some past both limits).
 if (adjustTimeStep)
 {
     const scalar factor = min
@@ -9,7 +11,11 @@ if (adjustTimeStep)
     );
     const scalar growth = min(min(factor, 1.0 + 0.1*factor), 1.2);
 
-    runTime.setDeltaT(min(growth*runTime.deltaTValue(), maxDeltaT));
+    runTime.setDeltaT
+    (
+        landingDeltaT(runTime, min(growth*runTime.deltaTValue(), maxDeltaT)),
+        false
+    );
 
     Info<< "deltaT = " << runTime.deltaTValue() << endl;
 }
