@@ -94,3 +94,11 @@ diagnostics_time_offset() {
     awk -v dt="$2" '!/^#/ { k = $1 / dt; r = k - int(k + 0.5); if (r < 0) r = -r; if (r * dt > m) m = r * dt }
         END { printf "%.3g\n", m + 0 }' "$1"/postProcessing/collapse/*/collapseDiagnostics.dat
 }
+
+# Largest magnitude of a written vector internalField (e.g. 0.2/Us)
+max_vector_magnitude() {
+    awk '/^internalField/ { inside = 1; next }
+        inside && /^[(]/ { gsub(/[()]/, ""); m2 = $1 * $1 + $2 * $2 + $3 * $3; if (m2 > m) m = m2 }
+        inside && /^[)]/ { exit }
+        END { printf "%.6g\n", sqrt(m) }' "$1"
+}

@@ -95,10 +95,14 @@ TEST(CaseSpec, OutOfRangeValuesNameKeyAndRange) {
               std::string::npos);
     EXPECT_NE(errorOf(loose, {"b"}).find("--set b: expected key=value"), std::string::npos);
     EXPECT_NE(errorOf(loose, {"pile_slope=0.1"})
-                  .find("geometry.pile_slope = 0.1 is out of range: allowed 0 (the column) or > "
-                        "column_height / tank_length"),
+                  .find("geometry.pile_slope = 0.1 is out of range: allowed 0 unless deposit = pile"),
               std::string::npos)
         << errorOf(loose, {"pile_slope=0.1"});
+    EXPECT_NE(errorOf(loose, {"deposit=heap"}).find("geometry.deposit = 'heap': allowed column, pile"),
+              std::string::npos);
+    EXPECT_NE(errorOf(kCases / "static-pile.ini", {"pile_slope=-0.1"})
+                  .find("geometry.pile_slope = -0.1 is out of range: allowed >= 0"),
+              std::string::npos);
     EXPECT_NE(errorOf(loose, {"mixture_predictor=2"})
                   .find("time.mixture_predictor = 2 is out of range: allowed 0 or 1"),
               std::string::npos);
@@ -180,6 +184,12 @@ TEST(CaseWriter, StaticPileCarriesItsWeightCellByCell) {
     EXPECT_NE(files.at("0/c").find("internalField   nonuniform List<scalar>\n7500\n("),
               std::string::npos);
     EXPECT_NE(files.at("system/setFieldsDict").find("regions ( );"), std::string::npos);
+    // pile_slope = 0: a flat bed from wall to wall, 2 cm deep: rows 0-9 in
+    const auto bed = gc::pileConcentration(
+        gc::readCaseSpec(kCases / "static-pile.ini", {"pile_slope=0", "column_height=0.02"}));
+    EXPECT_GT(bed[150 * 9 + 149], spec.model.c0);
+    EXPECT_DOUBLE_EQ(bed[150 * 9 + 149], bed[150 * 9]);
+    EXPECT_DOUBLE_EQ(bed[150 * 10], 0.0);
     // The column cases keep setFields' box
     const auto column = gc::caseFiles(gc::readCaseSpec(kCases / "case1-dry.ini", {}));
     EXPECT_NE(column.at("0/c").find("internalField   uniform 0;"), std::string::npos);

@@ -76,9 +76,11 @@ constexpr const char* kModelKey = "tau_p.model";
 constexpr const char* kProbesKey = "probes.bed";
 constexpr const char* kTurbulenceKey = "turbulence.model";
 const std::vector<std::string> kTurbulenceModels{"laminar", "LaunderSharma"};
+constexpr const char* kDepositKey = "geometry.deposit";
+const std::vector<std::string> kDeposits{"column", "pile"};
 
 std::vector<std::string> allKeys() {
-    std::vector<std::string> keys{kNameKey, kModelKey, kProbesKey, kTurbulenceKey};
+    std::vector<std::string> keys{kNameKey, kModelKey, kProbesKey, kTurbulenceKey, kDepositKey};
     for (const auto& k : numericKeys()) keys.emplace_back(k.name);
     return keys;
 }
@@ -113,6 +115,15 @@ std::string resolveKey(const std::string& where, const std::string& key) {
     throw InputError(message + fmt::format("; valid keys: {}", fmt::join(keys, ", ")));
 }
 
+const std::string& oneOf(const std::string& where, const std::string& key, const std::string& value,
+                         const std::vector<std::string>& allowed) {
+    if (std::find(allowed.begin(), allowed.end(), value) == allowed.end()) {
+        throw InputError(
+            fmt::format("{}: {} = '{}': allowed {}", where, key, value, fmt::join(allowed, ", ")));
+    }
+    return value;
+}
+
 void assign(CaseSpec& spec, const std::string& where, const std::string& key,
             const std::string& value) {
     const std::string full = resolveKey(where, key);
@@ -125,11 +136,9 @@ void assign(CaseSpec& spec, const std::string& where, const std::string& key,
             throw InputError(fmt::format("{}: {}: {}", where, full, e.what()));
         }
     } else if (full == kTurbulenceKey) {
-        if (std::find(kTurbulenceModels.begin(), kTurbulenceModels.end(), value) == kTurbulenceModels.end()) {
-            throw InputError(fmt::format("{}: {} = '{}': allowed {}", where, full, value,
-                                         fmt::join(kTurbulenceModels, ", ")));
-        }
-        spec.turbulence.model = value;
+        spec.turbulence.model = oneOf(where, full, value, kTurbulenceModels);
+    } else if (full == kDepositKey) {
+        spec.geometry.deposit = oneOf(where, full, value, kDeposits);
     } else if (full == kProbesKey) {
         spec.bedProbes = parseList(where, full, value);
     } else {
@@ -168,9 +177,8 @@ void validate(const CaseSpec& s, const std::string& where) {
             g.columnWidth, "0 < width < tank_length");
     require(g.columnHeight > 0 && g.columnHeight < g.tankHeight, where, "geometry.column_height",
             g.columnHeight, "0 < height < tank_height");
-    require(g.pileSlope == 0 || (g.pileSlope > 0 && g.columnHeight < g.pileSlope * g.tankLength),
-            where, "geometry.pile_slope", g.pileSlope,
-            "0 (the column) or > column_height / tank_length (the pile ends inside the tank)");
+    require(g.deposit == "pile" ? g.pileSlope >= 0 : g.pileSlope == 0, where, "geometry.pile_slope",
+            g.pileSlope, g.deposit == "pile" ? ">= 0" : "0 unless deposit = pile");
     require(s.cellSize > 0 && isMultiple(g.tankLength, s.cellSize) && isMultiple(g.tankHeight, s.cellSize),
             where, "mesh.cell_size", s.cellSize, "> 0, dividing tank_length and tank_height");
     const auto& t = s.time;
@@ -227,10 +235,10 @@ CaseSpec readCaseSpec(const std::filesystem::path& path, const std::vector<std::
 
 std::string canonicalText(const CaseSpec& spec) {
     CaseSpec copy = spec;
-    std::string text = fmt::format("{} = {}\n{} = {}\n{} = {:.17g}\n{} = {}\n", kNameKey, spec.name,
-                                   kModelKey, closures::toString(spec.responseTimeModel),
+    std::string text = fmt::format("{} = {}\n{} = {}\n{} = {:.17g}\n{} = {}\n{} = {}\n", kNameKey,
+                                   spec.name, kModelKey, closures::toString(spec.responseTimeModel),
                                    kProbesKey, fmt::join(spec.bedProbes, " "), kTurbulenceKey,
-                                   spec.turbulence.model);
+                                   spec.turbulence.model, kDepositKey, spec.geometry.deposit);
     for (const auto& k : numericKeys()) text += fmt::format("{} = {:.17g}\n", k.name, k.field(copy));
     return text;
 }

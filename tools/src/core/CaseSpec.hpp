@@ -24,9 +24,12 @@ struct CaseSpec {
         double columnWidth = 0.06;
         double columnHeight = 0.048;
         double ci = 0.553;
-        // 0: the column of Table 2. > 0: instead, a pile at rest of height
-        // column_height at the left wall and this slope, with c from Eq. (13)
-        // at the lithostatic load (the static-balance benchmark).
+        // "column": the column of Table 2 (column_width x column_height at
+        // c_i). "pile": instead, a deposit at rest of height column_height at
+        // the left wall and slope pile_slope (0: a flat bed), each cell at
+        // the c where Eq. (13) carries the weight above it (the static-
+        // balance benchmark).
+        std::string deposit = "column";
         double pileSlope = 0;
     } geometry;
     double cellSize = 0.002;

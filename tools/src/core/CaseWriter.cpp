@@ -130,7 +130,7 @@ std::string controlDict(const CaseSpec& s) {
 // The column is set by setFields on a zero c; a pile is written into 0/c
 // and setFields leaves it alone.
 std::string setFieldsDict(const CaseSpec& s) {
-    if (s.geometry.pileSlope > 0) {
+    if (s.geometry.deposit == "pile") {
         return foamHeader(s, "dictionary", "setFieldsDict") +
                "// The pile is in 0/c (collapse generate).\ndefaultFieldValues ( );\nregions ( );\n";
     }
@@ -140,7 +140,7 @@ std::string setFieldsDict(const CaseSpec& s) {
 
 std::string concentrationField(const CaseSpec& s) {
     const char* patches = "    \".*\" { type zeroGradient; }\n";
-    if (s.geometry.pileSlope == 0) {
+    if (s.geometry.deposit == "column") {
         return foamField(s, "volScalarField", "c", "[0 0 0 0 0 0 0]", "0", patches);
     }
     const auto c = pileConcentration(s);

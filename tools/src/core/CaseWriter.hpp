@@ -38,7 +38,7 @@ std::string gravityField(const CaseSpec& spec);
 std::string foamField(const CaseSpec& spec, const char* cls, const char* name, const char* dims,
                       const char* value, const std::string& patches);
 
-// c of the static pile (geometry.pile_slope > 0), cell by cell in blockMesh's
+// c of the static pile (geometry.deposit = pile), cell by cell in blockMesh's
 // order (x fastest): Eq. (13) inverted at the lithostatic load (rho_s -
 // rho_f) g depth of the cell centre below h(x) = column_height - pile_slope x;
 // 0 above the pile.

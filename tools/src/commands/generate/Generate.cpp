@@ -26,8 +26,8 @@ int generate(const Args& args, Context& ctx) {
     const CaseSpec caseSpec = readCaseSpec(spec, overrides);
     const auto outcome = writeCase(caseSpec, out);
     const auto& g = caseSpec.geometry;
-    const std::string deposit = g.pileSlope > 0
-        ? fmt::format("a pile at rest, slope {:g}", g.pileSlope)
+    const std::string deposit = g.deposit == "pile"
+        ? fmt::format("a deposit at rest, slope {:g}", g.pileSlope)
         : fmt::format("c_i = {:g}", g.ci);
     fmt::print(ctx.out, "{} {} ({} x {} cells of {:g} m, {}, tau_p model {})\n",
                outcome == WriteOutcome::Written ? "wrote" : "unchanged", out, caseSpec.cellsX(),
