@@ -138,16 +138,17 @@ std::string setFieldsDict(const CaseSpec& s) {
                                fmt::format("volScalarFieldValue c {:.10g}", s.geometry.ci));
 }
 
+constexpr const char* kScalarPatches = "    \".*\" { type zeroGradient; }\n";
+
 std::string concentrationField(const CaseSpec& s) {
-    const char* patches = "    \".*\" { type zeroGradient; }\n";
     if (s.geometry.deposit == "column") {
-        return foamField(s, "volScalarField", "c", "[0 0 0 0 0 0 0]", "0", patches);
+        return foamField(s, "volScalarField", "c", "[0 0 0 0 0 0 0]", "0", kScalarPatches);
     }
     const auto c = pileConcentration(s);
     return fieldWithInternal(
         s, "volScalarField", "c", "[0 0 0 0 0 0 0]",
         fmt::format("nonuniform List<scalar>\n{}\n(\n{:.10g}\n)", c.size(), fmt::join(c, "\n")),
-        patches);
+        kScalarPatches);
 }
 
 // c is advected with the bounded vanLeer01 scheme: upwind's numerical
@@ -230,7 +231,6 @@ void addTurbulenceFields(const CaseSpec& s, std::map<std::string, std::string>& 
 }  // namespace
 
 std::map<std::string, std::string> caseFiles(const CaseSpec& s) {
-    const char* scalarPatches = "    \".*\" { type zeroGradient; }\n";
     std::map<std::string, std::string> files{
         {"system/controlDict", controlDict(s)},
         {"system/blockMeshDict", blockMeshDict(s)},
@@ -240,7 +240,7 @@ std::map<std::string, std::string> caseFiles(const CaseSpec& s) {
         {"constant/g", gravityField(s)},
         {"constant/granularProperties", granularProperties(s)},
         {"0/c", concentrationField(s)},
-        {"0/p_rgh", foamField(s, "volScalarField", "p_rgh", "[1 -1 -2 0 0 0 0]", "0", scalarPatches)},
+        {"0/p_rgh", foamField(s, "volScalarField", "p_rgh", "[1 -1 -2 0 0 0 0]", "0", kScalarPatches)},
         // Sect. 2.4: solid no-slip at the bed, slip on the side walls; fluid
         // no-slip (laminar) on bed and walls; rigid lid, slip.
         {"0/Us", foamField(s, "volVectorField", "Us", "[0 1 -1 0 0 0 0]", "(0 0 0)",
