@@ -3,12 +3,15 @@
 set(GC_TEST_CASES ${CMAKE_CURRENT_BINARY_DIR}/cases)
 set(GC_OPENFOAM_ENV "WM_PROJECT_DIR=${GC_WM_PROJECT_DIR}")
 
-add_test(NAME openfoam.blockMesh.column
-    COMMAND sh -c "rm -rf '${GC_TEST_CASES}/column' && mkdir -p '${GC_TEST_CASES}' && cp -r '${CMAKE_CURRENT_SOURCE_DIR}/cases/column' '${GC_TEST_CASES}/' && blockMesh -case '${GC_TEST_CASES}/column' > '${GC_TEST_CASES}/column.blockMesh.log' 2>&1 || { cat '${GC_TEST_CASES}/column.blockMesh.log'; exit 1; }")
-set_tests_properties(openfoam.blockMesh.column PROPERTIES
-    ENVIRONMENT "${GC_OPENFOAM_ENV}" FIXTURES_SETUP columnMesh)
+foreach(mesh column bed)
+    add_test(NAME openfoam.blockMesh.${mesh}
+        COMMAND sh -c "rm -rf '${GC_TEST_CASES}/${mesh}' && mkdir -p '${GC_TEST_CASES}' && cp -r '${CMAKE_CURRENT_SOURCE_DIR}/cases/${mesh}' '${GC_TEST_CASES}/' && blockMesh -case '${GC_TEST_CASES}/${mesh}' > '${GC_TEST_CASES}/${mesh}.blockMesh.log' 2>&1 || { cat '${GC_TEST_CASES}/${mesh}.blockMesh.log'; exit 1; }")
+    set_tests_properties(openfoam.blockMesh.${mesh} PROPERTIES
+        ENVIRONMENT "${GC_OPENFOAM_ENV}" FIXTURES_SETUP testMeshes)
+endforeach()
 
-add_executable(openfoam_tests ParticleResponseTimeTest.cpp GranularPropertiesTest.cpp OpenFOAMTestMain.cpp)
+add_executable(openfoam_tests ParticleResponseTimeTest.cpp GranularPropertiesTest.cpp
+    GranularRheologyTest.cpp OpenFOAMTestMain.cpp)
 target_link_libraries(openfoam_tests PRIVATE granularCollapseModels GTest::gtest)
 target_compile_definitions(openfoam_tests PRIVATE GC_TEST_CASES="${GC_TEST_CASES}")
 # libOpenFOAM reads etc/controlDict while it loads, before main(): the test
@@ -17,7 +20,7 @@ set_target_properties(openfoam_tests PROPERTIES
     CROSSCOMPILING_EMULATOR "env;${GC_OPENFOAM_ENV}")
 gtest_discover_tests(openfoam_tests TEST_PREFIX "openfoam."
     DISCOVERY_MODE PRE_TEST
-    PROPERTIES FIXTURES_REQUIRED columnMesh)
+    PROPERTIES FIXTURES_REQUIRED testMeshes)
 
 # collapseDiagnostics through OpenFOAM's own postProcess, serial and on 2 MPI
 # ranks, against hand-computed values; the plugin is found by dlopen through

@@ -7,9 +7,11 @@
 # Stated tolerances: solid mass 1e-5 (the paper's figure); L(c = 0.5) at
 # 0.66 s within 10 % of the paper's 11.1 cm (5 mm: +2.6 %; 2 mm: +11 %,
 # docs/numerics.md). Pins (recorded at 5 mm with the mixture predictor,
-# SIMPLEC and 3 outer correctors, docs/numerics.md): H 2.555 cm, L 11.388 cm
-# within 2 % (session 4, 12 correctors without the predictor: 2.454 and
-# 11.463; 3 without it: 2.49 and 11.32; with upwind c 1.50 and 8.18).
+# SIMPLEC and 3 outer correctors, and Eq. (17) evaluated at the bed's faces,
+# docs/numerics.md): H 2.633 cm, L 11.363 cm within 2 % (with the wall
+# cell's viscosity on the bed: 2.555 and 11.388; session 4, 12 correctors
+# without the predictor: 2.454 and 11.463; 3 without it: 2.49 and 11.32;
+# with upwind c 1.50 and 8.18).
 # Usage: regression_test.sh <case2-loose spec> <experiments dir> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -20,5 +22,5 @@ run_solver "$case_dir"
 
 collapse validate "$case_dir" --packing loose --experiments "$2" \
     --tolerance mass=1e-5 --tolerance paper_L=0.10
-check "pinned H(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'H(c=0.5)')" near "0.02555:0.02"
-check "pinned L(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'L(c=0.5)')" near "0.11388:0.02"
+check "pinned H(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'H(c=0.5)')" near "0.02633:0.02"
+check "pinned L(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'L(c=0.5)')" near "0.11363:0.02"

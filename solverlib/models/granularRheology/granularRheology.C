@@ -100,20 +100,104 @@ void Foam::granularRheology::correct
         pse_[i] = cl::elasticPressure(ci, params_);                      // Eq. (13)
         cPsePrime_[i] = pse_[i] + ci*cl::elasticPressureDerivative(ci, params_);
         psr_[i] = cl::rheologicalPressure(min(ci, cCap), D[i], params_, material_);  // Eq. (16)
-        const scalar eta = cl::frictionCoefficientAt
-        (
-            ci, pse_[i] + psr_[i], D[i], params_, material_
-        );                                                               // Eq. (14)
-        nus_[i] = min
-        (
-            cl::viscoPlasticViscosity(psr_[i], pse_[i], eta, D[i], material_),
-            nuMax_
-        );                                                               // Eq. (17)
+        nus_[i] = viscosity(ci, pse_[i], psr_[i], D[i]);
     }
     pse_.correctBoundaryConditions();
     psr_.correctBoundaryConditions();
     cPsePrime_.correctBoundaryConditions();
     nus_.correctBoundaryConditions();
+    correctWallViscosity(c, Us);
+}
+
+
+void Foam::granularRheology::correctWallViscosity
+(
+    const volScalarField& c,
+    const volVectorField& Us
+)
+{
+    namespace cl = gc::closures;
+    const scalar cCap = params_.cc - cGap_;
+
+    // The bed's shear stress is c rho_s nu_s times the wall-face velocity
+    // gradient. With the wall cell's nu_s, (c p_s eta)/(2 D) of Eq. (17) at
+    // the cell's D and p_s, it is eta c p_s times gamma_wall/(2 D_cell), not
+    // the Coulomb stress: less where the grains slide as a plug over the
+    // bed (the dry front, a toe) and, with the pressure of the cell centre,
+    // only part of the load the bed carries. Eq. (17) is evaluated at the
+    // wall face instead, with the face's shear rate and load.
+    forAll(Us.boundaryField(), patchi)
+    {
+        const fvPatchVectorField& UsWall = Us.boundaryField()[patchi];
+        if (!UsWall.fixesValue() || UsWall.patch().coupled())
+        {
+            continue;
+        }
+        // Shear rate at the wall face, from the tangential slip of the wall
+        // cell over the wall distance: D = gamma/2 in simple shear
+        const vectorField n(UsWall.patch().nf());
+        const vectorField slip(UsWall.patchInternalField() - UsWall);
+        const scalarField gamma(mag(slip - n*(n & slip))*UsWall.patch().deltaCoeffs());
+        const scalarField cWall(c.boundaryField()[patchi].patchInternalField());
+        const scalarField pseWall(wallElasticPressure(c, patchi));
+        scalarField& nusWall = nus_.boundaryFieldRef()[patchi];
+        forAll(nusWall, facei)
+        {
+            const scalar ci = max(cWall[facei], scalar(0));
+            const scalar D = sqrt(sqr(0.5*gamma[facei]) + sqr(DSmall_));
+            const scalar psr = cl::rheologicalPressure(min(ci, cCap), D, params_, material_);  // Eq. (16)
+            nusWall[facei] = viscosity(ci, pseWall[facei], psr, D);
+        }
+    }
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::granularRheology::wallElasticPressure
+(
+    const volScalarField& c,
+    const label patchi
+) const
+{
+    const fvMesh& mesh = c.mesh();
+    const fvPatch& patch = mesh.boundary()[patchi];
+    const labelUList& wallCells = patch.faceCells();
+    tmp<scalarField> tpse(new scalarField(pse_.boundaryField()[patchi].patchInternalField()));
+    scalarField& pseWall = tpse.ref();
+    forAll(wallCells, facei)
+    {
+        // The cell across the wall cell from the wall; where there is none
+        // on this rank (not a hexahedron, or a processor face there) the
+        // wall takes the wall cell's value, as before
+        const label P = wallCells[facei];
+        const label opposite =
+            mesh.cells()[P].opposingFaceLabel(patch.start() + facei, mesh.faces());
+        if (opposite < 0 || !mesh.isInternalFace(opposite))
+        {
+            continue;
+        }
+        const label Q = mesh.faceOwner()[opposite] == P
+            ? mesh.faceNeighbour()[opposite] : mesh.faceOwner()[opposite];
+        const scalar ratio =
+            mag(patch.Cf()[facei] - mesh.C()[P])/mag(mesh.C()[P] - mesh.C()[Q]);
+        const scalar cP = max(c[P], SMALL);
+        const scalar load = c[P]*pse_[P] + ratio*(c[P]*pse_[P] - c[Q]*pse_[Q]);
+        pseWall[facei] = max(load, scalar(0))/cP;
+    }
+    return tpse;
+}
+
+
+Foam::scalar Foam::granularRheology::viscosity
+(
+    const scalar c,
+    const scalar pse,
+    const scalar psr,
+    const scalar D
+) const
+{
+    namespace cl = gc::closures;
+    const scalar eta = cl::frictionCoefficientAt(c, pse + psr, D, params_, material_);  // Eq. (14)
+    return min(cl::viscoPlasticViscosity(psr, pse, eta, D, material_), nuMax_);   // Eq. (17)
 }
 
 

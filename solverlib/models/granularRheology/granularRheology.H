@@ -11,6 +11,14 @@ Description
     (Eq. 16) and the visco-plastic viscosity nu_sv (Eq. 17) with eta(I)
     (Eq. 14). Laminar: the turbulent parts p_st, nu_st (Eqs. 11, 12) are zero.
 
+    On the faces of no-slip walls of the solid (the bed), nu_sv is Eq. (17)
+    evaluated at the wall face: with the shear rate of the wall face (the
+    wall cell's tangential velocity over its wall distance) and with c p_se
+    extrapolated linearly to the wall, so that the bed's shear stress is the
+    Coulomb stress eta(I) c p_s of the load the bed carries. These wall
+    values are set after the zero-gradient update and are the ones the
+    solid stress reads (docs/numerics.md, "Bed friction").
+
     Regularisation (docs/numerics.md): D -> sqrt(D^2 + DSmall^2) in Eqs.
     (16)-(17), nu_sv capped at nuMax, and c capped at c_c - cGap in Eq. (16),
     whose (c_c - c)^-2 is singular at c_c.
@@ -62,6 +70,20 @@ class granularRheology
 
         //- Solid kinematic viscosity nu_s = nu_sv, Eq. (17) [m2/s]
         volScalarField nus_;
+
+
+    // Private Member Functions
+
+        //- nu_sv of Eq. (17) with eta(I) of Eq. (14), capped at nuMax
+        scalar viscosity(scalar c, scalar pse, scalar psr, scalar D) const;
+
+        //- p_se on the faces of a wall: c p_se extrapolated linearly from
+        //- the wall cell and the cell opposite the wall face
+        tmp<scalarField> wallElasticPressure(const volScalarField& c, label patchi) const;
+
+        //- nu_sv on the faces of no-slip walls, with the shear rate of the
+        //- wall face instead of the wall cell's
+        void correctWallViscosity(const volScalarField& c, const volVectorField& Us);
 
 
 public:
