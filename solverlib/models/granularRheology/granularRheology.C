@@ -121,11 +121,13 @@ void Foam::granularRheology::correctWallViscosity
 
     // The bed's shear stress is c rho_s nu_s times the wall-face velocity
     // gradient. With the wall cell's nu_s, (c p_s eta)/(2 D) of Eq. (17) at
-    // the cell's D and p_s, it is eta c p_s times gamma_wall/(2 D_cell), not
-    // the Coulomb stress: less where the grains slide as a plug over the
-    // bed (the dry front, a toe) and, with the pressure of the cell centre,
-    // only part of the load the bed carries. Eq. (17) is evaluated at the
-    // wall face instead, with the face's shear rate and load.
+    // the cell's D and p_s, it is eta c p_s times gamma_wall/(2 D_cell) at
+    // the cell centre's pressure: not the Coulomb stress of the bed's load,
+    // and well below it where the wall cell is stretched (a spreading front
+    // or toe) or is all of a thin layer (its centre pressure a fraction of
+    // the load). At a no-slip wall the tangential derivatives of the
+    // velocity vanish, the strain is simple shear: Eq. (17) is evaluated at
+    // the wall face, with the face's shear rate and load.
     forAll(Us.boundaryField(), patchi)
     {
         const fvPatchVectorField& UsWall = Us.boundaryField()[patchi];
@@ -167,7 +169,7 @@ Foam::tmp<Foam::scalarField> Foam::granularRheology::wallElasticPressure
     {
         // The cell across the wall cell from the wall; where there is none
         // on this rank (not a hexahedron, or a processor face there) the
-        // wall takes the wall cell's value, as before
+        // wall takes the wall cell's value
         const label P = wallCells[facei];
         const label opposite =
             mesh.cells()[P].opposingFaceLabel(patch.start() + facei, mesh.faces());
