@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace gc::diagnostics {
 
@@ -49,15 +50,25 @@ double columnMaximum(const std::vector<CellSample>& col) {
     return m;
 }
 
-double runout(const std::vector<std::vector<CellSample>>& columns, double level) {
-    for (std::size_t i = columns.size(); i-- > 0;) {
-        const double ci = columnMaximum(columns[i]);
-        if (ci < level) continue;
-        if (i + 1 == columns.size()) return columns[i].front().x;
-        return crossing(columns[i].front().x, ci, columns[i + 1].front().x,
-                        columnMaximum(columns[i + 1]), level);
-    }
-    return 0.0;
+// The deposit: the run of adjacent columns that reach `level`, from the
+// first such column (the column's wall side) to the first one that does
+// not; [begin, end) of column indices, empty when no column reaches it.
+std::pair<std::size_t, std::size_t> depositColumns(const std::vector<std::vector<CellSample>>& columns,
+                                                   double level) {
+    std::size_t begin = 0;
+    while (begin < columns.size() && columnMaximum(columns[begin]) < level) ++begin;
+    std::size_t end = begin;
+    while (end < columns.size() && columnMaximum(columns[end]) >= level) ++end;
+    return {begin, end};
+}
+
+// Where the column maximum of c falls through `level` past the deposit's
+// last column; that column's centre when the deposit reaches the far wall.
+double runout(const std::vector<std::vector<CellSample>>& columns, std::size_t end, double level) {
+    const std::size_t last = end - 1;
+    if (end == columns.size()) return columns[last].front().x;
+    return crossing(columns[last].front().x, columnMaximum(columns[last]),
+                    columns[end].front().x, columnMaximum(columns[end]), level);
 }
 
 }  // namespace
@@ -67,11 +78,14 @@ ContourMetrics contourMetrics(std::vector<CellSample> cells, double level, doubl
     const auto columns = splitIntoColumns(std::move(cells));
     ContourMetrics m;
     for (const auto& col : columns) {
-        const double h = columnHeight(col, level, yTop);
-        m.profile.push_back({col.front().x, h});
-        m.height = std::max(m.height, h);
+        m.profile.push_back({col.front().x, columnHeight(col, level, yTop)});
     }
-    m.runout = runout(columns, level);
+    // H and L of the deposit only: grains carried apart from it (to the far
+    // wall of a closed tank, say) do not make it taller or longer
+    const auto [begin, end] = depositColumns(columns, level);
+    if (begin == end) return m;
+    for (std::size_t i = begin; i < end; ++i) m.height = std::max(m.height, m.profile[i].h);
+    m.runout = runout(columns, end, level);
     return m;
 }
 

@@ -24,17 +24,21 @@ struct ProfilePoint {
 };
 
 struct ContourMetrics {
-    double height = 0.0;    // H: highest point of the contour [m]
-    double runout = 0.0;    // L: farthest x the contour reaches along the columns [m]
+    double height = 0.0;    // H: highest point of the deposit's contour [m]
+    double runout = 0.0;    // L: where the deposit's contour ends along the columns [m]
     std::vector<ProfilePoint> profile;  // h(x), ascending x
 };
 
 // The contour c = level: in each column, h is where c falls through `level`
 // above the topmost cell with c >= level, linearly interpolated between cell
 // centres (the top boundary, `yTop`, when the top cell is above the level).
-// L is where the column maximum of c falls through `level`, interpolated
-// between column centres. With a sharp step in c the contour sits within half
-// a cell of the step; cell size sets the accuracy.
+// The deposit is the run of adjacent columns that reach the level, starting
+// from the first one (the column's wall side); H is its highest h and L is
+// where the column maximum of c falls through `level` at its end,
+// interpolated between column centres. Columns that reach the level beyond
+// a gap (grains carried to the far wall) are in the profile but not in H
+// and L. With a sharp step in c the contour sits within half a cell of the
+// step; cell size sets the accuracy.
 ContourMetrics contourMetrics(std::vector<CellSample> cells, double level, double yTop);
 
 // h(x) by linear interpolation of a profile; 0 outside it.

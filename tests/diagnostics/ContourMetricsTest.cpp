@@ -84,6 +84,22 @@ TEST(ContourMetrics, FullColumnReachesTheTopAndTheFarWall) {
     EXPECT_DOUBLE_EQ(m.runout, 0.3 * 9.5 / 10);  // the last column centre
 }
 
+TEST(ContourMetrics, GrainsCarriedApartAreNotTheDeposit) {
+    // The Case 2 column, and two packed cells against the far wall (a dry
+    // run's dilute current settling in the corner of the closed tank), the
+    // upper one taller than the column: H and L stay the column's, the
+    // profile shows the patch.
+    const auto cells = grid(150, 50, 0.3, 0.1, [](double x, double y) {
+        const bool column = x < 0.06 && y < 0.048;
+        const bool patch = x > 0.298 && y > 0.05 && y < 0.054;
+        return column || patch ? 0.553 : 0.0;
+    });
+    const auto m = dg::contourMetrics(cells, 0.5, 0.1);
+    EXPECT_NEAR(m.height, 0.047 + 0.002 * 0.053 / 0.553, 1e-12);
+    EXPECT_NEAR(m.runout, 0.059 + 0.002 * 0.053 / 0.553, 1e-12);
+    EXPECT_GT(m.profile.back().h, 0.05);
+}
+
 TEST(ContourMetrics, NoSolidGivesZero) {
     const auto m = dg::contourMetrics(grid(10, 5, 0.3, 0.1, [](double, double) { return 0.01; }),
                                       0.5, 0.1);
