@@ -69,6 +69,10 @@ add_test(NAME openfoam.solver.bedAtRest
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bed_at_rest_test.sh
         ${PROJECT_SOURCE_DIR}/cases/static-pile.ini ${GC_TEST_CASES}/solver)
 set_tests_properties(openfoam.solver.bedAtRest PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
+add_test(NAME openfoam.solver.pileAtRest
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pile_at_rest_test.sh
+        ${PROJECT_SOURCE_DIR}/cases/static-pile.ini ${GC_TEST_CASES}/solver)
+set_tests_properties(openfoam.solver.pileAtRest PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
 add_test(NAME openfoam.generate.dictionariesParse
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/generated_case_test.sh ${PROJECT_SOURCE_DIR}/cases ${GC_TEST_CASES})
 set_tests_properties(openfoam.generate.dictionariesParse PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")

@@ -102,3 +102,19 @@ max_vector_magnitude() {
         inside && /^[)]/ { exit }
         END { printf "%.6g\n", sqrt(m) }' "$1"
 }
+
+# Largest grain speed in time directory $1 among the cells with c above $2
+# (the cells beside a deposit hold no grains, and their Us is the fluid's)
+max_grain_speed() {
+    awk -v level="$2" '
+        FNR == 1 { file++ }
+        /^internalField/ { inside = 1; n = 0; started = 0; next }
+        inside && !started && /^[(]/ { started = 1; next }
+        inside && started && /^[)]/ { inside = 0; next }
+        inside && started {
+            if (file == 1) c[n] = $1
+            else { gsub(/[()]/, ""); m2 = $1 * $1 + $2 * $2 + $3 * $3; if (c[n] > level && m2 > m) m = m2 }
+            n++
+        }
+        END { printf "%.6g\n", sqrt(m) }' "$1/c" "$1/Us"
+}
