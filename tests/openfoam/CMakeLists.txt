@@ -47,32 +47,23 @@ set(GC_SOLVER_ENV
 add_test(NAME openfoam.solver.settlingVelocity
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/settling_test.sh
         ${CMAKE_CURRENT_SOURCE_DIR}/cases/settling ${GC_TEST_CASES}/solver)
-add_test(NAME openfoam.solver.looseCollapseSmoke
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/collapse_smoke_test.sh
-        ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_TEST_CASES}/solver)
-set_tests_properties(openfoam.solver.settlingVelocity openfoam.solver.looseCollapseSmoke
-    PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
-add_test(NAME openfoam.solver.parallelMatchesSerial
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel_test.sh
-        ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_TEST_CASES}/solver)
-set_tests_properties(openfoam.solver.parallelMatchesSerial PROPERTIES
-    ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)
-add_test(NAME openfoam.solver.outerLoopConverges
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outer_loop_test.sh
-        ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_TEST_CASES}/solver)
-set_tests_properties(openfoam.solver.outerLoopConverges PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
-add_test(NAME openfoam.solver.denseDilatancySmoke
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dense_smoke_test.sh
-        ${PROJECT_SOURCE_DIR}/cases/case3-dense.ini ${GC_TEST_CASES}/solver)
-set_tests_properties(openfoam.solver.denseDilatancySmoke PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
-add_test(NAME openfoam.solver.bedAtRest
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bed_at_rest_test.sh
-        ${PROJECT_SOURCE_DIR}/cases/static-pile.ini ${GC_TEST_CASES}/solver)
-set_tests_properties(openfoam.solver.bedAtRest PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
-add_test(NAME openfoam.solver.pileAtRest
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pile_at_rest_test.sh
-        ${PROJECT_SOURCE_DIR}/cases/static-pile.ini ${GC_TEST_CASES}/solver)
-set_tests_properties(openfoam.solver.pileAtRest PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
+set_tests_properties(openfoam.solver.settlingVelocity PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
+
+# openfoam.solver.<name>: <script> <cases/spec> <work dir>, with the solver's
+# environment; further arguments are more test properties
+function(add_solver_spec_test name script spec)
+    add_test(NAME openfoam.solver.${name}
+        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+            ${PROJECT_SOURCE_DIR}/cases/${spec} ${GC_TEST_CASES}/solver)
+    set_tests_properties(openfoam.solver.${name} PROPERTIES
+        ENVIRONMENT "${GC_SOLVER_ENV}" ${ARGN})
+endfunction()
+add_solver_spec_test(looseCollapseSmoke collapse_smoke_test.sh case2-loose.ini)
+add_solver_spec_test(parallelMatchesSerial parallel_test.sh case2-loose.ini PROCESSORS 2)
+add_solver_spec_test(outerLoopConverges outer_loop_test.sh case2-loose.ini)
+add_solver_spec_test(denseDilatancySmoke dense_smoke_test.sh case3-dense.ini)
+add_solver_spec_test(bedAtRest bed_at_rest_test.sh static-pile.ini)
+add_solver_spec_test(pileAtRest pile_at_rest_test.sh static-pile.ini)
 add_test(NAME openfoam.generate.dictionariesParse
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/generated_case_test.sh ${PROJECT_SOURCE_DIR}/cases ${GC_TEST_CASES})
 set_tests_properties(openfoam.generate.dictionariesParse PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")

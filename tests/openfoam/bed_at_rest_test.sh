@@ -21,9 +21,8 @@ run_solver "$case_dir"
 
 check "largest grain speed at 0.2 s [m/s]" "$(max_vector_magnitude "$case_dir/0.2/Us")" lt 2e-6
 check "largest fluid speed at 0.2 s [m/s]" "$(max_vector_magnitude "$case_dir/0.2/Uf")" lt 2e-6
-magnitude() { awk -v v="$1" 'BEGIN { print (v < 0 ? -v : v) }'; }
-start=$(magnitude "$(diagnostics_column "$case_dir" 'pd_bed(x=0.02)' 0.01)")
-end=$(magnitude "$(diagnostics_column "$case_dir" 'pd_bed(x=0.02)')")
+start=$(distance "$(diagnostics_column "$case_dir" 'pd_bed(x=0.02)' 0.01)")
+end=$(distance "$(diagnostics_column "$case_dir" 'pd_bed(x=0.02)')")
 check "|excess bed pore pressure| at 0.01 s [Pa]" "$start" lt 10
 check "|excess bed pore pressure| at 0.2 s [Pa]" "$end" lt "$start"
 check "relative solid mass change" "$(solid_mass_change "$case_dir")" lt 1e-9

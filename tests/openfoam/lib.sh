@@ -68,6 +68,11 @@ solid_mass_change() {
     grep "Solid mass relative change" "$1/log.solver" | tail -1 | awk '{print ($NF < 0 ? -$NF : $NF)}'
 }
 
+# distance <a> [b]: |a - b| (b defaults to 0)
+distance() {
+    awk -v a="$1" -v b="${2:-0}" 'BEGIN { d = a - b; print (d < 0 ? -d : d) }'
+}
+
 # check <name> <value> <op> <bound>: op is lt, gt, or near with bound "<expected>:<relative tolerance>"
 check() {
     awk -v name="$1" -v v="$2" -v op="$3" -v b="$4" 'BEGIN {

@@ -26,10 +26,9 @@ mesh_case "$case_dir"
 run_solver "$case_dir"
 
 check "largest grain speed at 0.2 s [m/s]" "$(max_grain_speed "$case_dir/0.2" 0.3)" lt 5e-5
-change() { awk -v a="$1" -v b="$2" 'BEGIN { d = b - a; print (d < 0 ? -d : d) }'; }
 for column in 'L(c=0.5)' 'H(c=0.5)' 'L(c=0.1)'; do
     first=$(diagnostics_column "$case_dir" "$column" 0.01)
     last=$(diagnostics_column "$case_dir" "$column")
-    check "change of $column over 0.2 s [m]" "$(change "$first" "$last")" lt 5e-4
+    check "change of $column over 0.2 s [m]" "$(distance "$last" "$first")" lt 5e-4
 done
 check "relative solid mass change" "$(solid_mass_change "$case_dir")" lt 1e-9
