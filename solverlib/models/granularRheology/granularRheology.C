@@ -92,14 +92,12 @@ void Foam::granularRheology::correct
         sqrt(0.5*magSqr(symm(fvc::grad(Us)))
       + dimensionedScalar("DSmall2", dimless/sqr(dimTime), sqr(DSmall_)))
     );
-    const scalar cCap = params_.cc - cGap_;
-
     forAll(c, i)
     {
         const scalar ci = max(c[i], scalar(0));
         pse_[i] = cl::elasticPressure(ci, params_);                      // Eq. (13)
         cPsePrime_[i] = pse_[i] + ci*cl::elasticPressureDerivative(ci, params_);
-        psr_[i] = cl::rheologicalPressure(min(ci, cCap), D[i], params_, material_);  // Eq. (16)
+        psr_[i] = rheologicalPressure(ci, D[i]);
         nus_[i] = viscosity(ci, pse_[i], psr_[i], D[i]);
     }
     pse_.correctBoundaryConditions();
@@ -116,9 +114,6 @@ void Foam::granularRheology::correctWallViscosity
     const volVectorField& Us
 )
 {
-    namespace cl = gc::closures;
-    const scalar cCap = params_.cc - cGap_;
-
     // The bed's shear stress is c rho_s nu_s times the wall-face velocity
     // gradient. With the wall cell's nu_s, (c p_s eta)/(2 D) of Eq. (17) at
     // the cell's D and p_s, it is eta c p_s times gamma_wall/(2 D_cell) at
@@ -147,8 +142,7 @@ void Foam::granularRheology::correctWallViscosity
         {
             const scalar ci = max(cWall[facei], scalar(0));
             const scalar D = sqrt(sqr(0.5*gamma[facei]) + sqr(DSmall_));
-            const scalar psr = cl::rheologicalPressure(min(ci, cCap), D, params_, material_);  // Eq. (16)
-            nusWall[facei] = viscosity(ci, pseWall[facei], psr, D);
+            nusWall[facei] = viscosity(ci, pseWall[facei], rheologicalPressure(ci, D), D);
         }
     }
 }
@@ -186,6 +180,19 @@ Foam::tmp<Foam::scalarField> Foam::granularRheology::wallElasticPressure
         pseWall[facei] = max(load, scalar(0))/cP;
     }
     return tpse;
+}
+
+
+Foam::scalar Foam::granularRheology::rheologicalPressure
+(
+    const scalar c,
+    const scalar D
+) const
+{
+    return gc::closures::rheologicalPressure
+    (
+        min(c, params_.cc - cGap_), D, params_, material_
+    );                                                                   // Eq. (16)
 }
 
 

@@ -74,6 +74,9 @@ class granularRheology
 
     // Private Member Functions
 
+        //- p_sr of Eq. (16), at c capped at c_c - cGap
+        scalar rheologicalPressure(scalar c, scalar D) const;
+
         //- nu_sv of Eq. (17) with eta(I) of Eq. (14), capped at nuMax
         scalar viscosity(scalar c, scalar pse, scalar psr, scalar D) const;
 
