@@ -6,6 +6,7 @@ add_library(granularCollapseModels SHARED
     fluidTurbulence/laminar/laminar.C
     fluidTurbulence/LaunderSharma/LaunderSharma.C
     granularProperties/granularProperties.C
+    granularRheology/grainFilm.C
     granularRheology/granularRheology.C
     particleResponseTime/particleResponseTime/particleResponseTime.C
     particleResponseTime/particleResponseTime/particleResponseTimeNew.C

@@ -5,11 +5,13 @@
 # gave when they were recorded, so that a change in the numerics shows.
 #
 # Stated tolerances: solid mass 1e-5 (the paper's figure); L(c = 0.5) at
-# 0.66 s within 10 % of the paper's 11.1 cm (5 mm: +2.6 %; 2 mm: +11 %,
+# 0.66 s within 10 % of the paper's 11.1 cm (5 mm: -6.9 %; 2 mm: +5.0 %,
 # docs/numerics.md). Pins (recorded at 5 mm with the mixture predictor,
-# SIMPLEC and 3 outer correctors, and Eq. (17) evaluated at the bed's faces,
-# docs/numerics.md): H 2.633 cm, L 11.363 cm within 2 % (with the wall
-# cell's viscosity on the bed: 2.555 and 11.388; session 4, 12 correctors
+# SIMPLEC and 3 outer correctors, Eq. (17) evaluated at the bed's faces and
+# the friction of partly filled cells, docs/numerics.md): H 2.842 cm, L
+# 10.332 cm within 2 % (without the partly filled cells' friction: 2.633 and
+# 11.363; with the wall cell's viscosity on the bed: 2.555 and 11.388;
+# session 4, 12 correctors
 # without the predictor: 2.454 and 11.463; 3 without it: 2.49 and 11.32;
 # with upwind c 1.50 and 8.18).
 # Usage: regression_test.sh <case2-loose spec> <experiments dir> <work dir>
@@ -22,5 +24,5 @@ run_solver "$case_dir"
 
 collapse validate "$case_dir" --packing loose --experiments "$2" \
     --tolerance mass=1e-5 --tolerance paper_L=0.10
-check "pinned H(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'H(c=0.5)')" near "0.02633:0.02"
-check "pinned L(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'L(c=0.5)')" near "0.11363:0.02"
+check "pinned H(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'H(c=0.5)')" near "0.02842:0.02"
+check "pinned L(c=0.5) at 0.66 s [m]" "$(diagnostics_column "$case_dir" 'L(c=0.5)')" near "0.10332:0.02"

@@ -51,7 +51,8 @@ Foam::granularRheology::granularRheology
 (
     const fvMesh& mesh,
     const dictionary& dict,
-    const gc::closures::Material& material
+    const gc::closures::Material& material,
+    const vector& g
 )
 :
     material_(material),
@@ -62,7 +63,8 @@ Foam::granularRheology::granularRheology
     pse_(cellField(mesh, "pse", dimPressure, IOobject::AUTO_WRITE)),
     psr_(cellField(mesh, "psr", dimPressure, IOobject::AUTO_WRITE)),
     cPsePrime_(cellField(mesh, "cPsePrime", dimPressure)),
-    nus_(cellField(mesh, "nus", dimViscosity, IOobject::AUTO_WRITE))
+    nus_(cellField(mesh, "nus", dimViscosity, IOobject::AUTO_WRITE)),
+    film_(mesh, g)
 {
     if (DSmall_ <= 0 || nuMax_ <= 0 || cGap_ <= 0 || cGap_ >= params_.cc)
     {
@@ -81,7 +83,8 @@ Foam::granularRheology::granularRheology
 void Foam::granularRheology::correct
 (
     const volScalarField& c,
-    const volVectorField& Us
+    const volVectorField& Us,
+    const volVectorField& grainLoad
 )
 {
     namespace cl = gc::closures;
@@ -104,6 +107,7 @@ void Foam::granularRheology::correct
     psr_.correctBoundaryConditions();
     cPsePrime_.correctBoundaryConditions();
     nus_.correctBoundaryConditions();
+    film_.correct(c, grainLoad, params_.c0);
     correctWallViscosity(c, Us);
 }
 
@@ -207,6 +211,120 @@ Foam::scalar Foam::granularRheology::viscosity
     namespace cl = gc::closures;
     const scalar eta = cl::frictionCoefficientAt(c, pse + psr, D, params_, material_);  // Eq. (14)
     return min(cl::viscoPlasticViscosity(psr, pse, eta, D, material_), nuMax_);   // Eq. (17)
+}
+
+
+Foam::scalar Foam::granularRheology::filmFaceViscosity
+(
+    const scalar cFilm,
+    const scalar L,
+    const scalar gamma
+) const
+{
+    // Simple shear across the face: D = gamma/2 (as on the bed)
+    const scalar cf = max(cFilm, SMALL);
+    const scalar D = sqrt(sqr(0.5*gamma) + sqr(DSmall_));
+    return cf*material_.rhoS*viscosity(cf, L/cf, rheologicalPressure(cf, D), D);
+}
+
+
+Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::filmFriction
+(
+    const volScalarField& c,
+    const volVectorField& Us
+) const
+{
+    const fvMesh& mesh = c.mesh();
+    const vector& gHat = film_.gravityDirection();
+    const volScalarField& L = film_.load();
+    tmp<surfaceScalarField> tfriction
+    (
+        new surfaceScalarField
+        (
+            IOobject("filmFriction", mesh.time().timeName(), mesh),
+            mesh,
+            dimensionedScalar("filmFriction", dimDynamicViscosity, 0)
+        )
+    );
+    surfaceScalarField& friction = tfriction.ref();
+
+    // The film's load on a face is L of the cell above it, normal to the
+    // face: L (n . g_hat)^2; the face is sheared by the tangential jump of
+    // the solid velocity over the distance between the cell centres
+    const auto faceValue = [&]
+    (
+        const vector& n, const scalar deltaCoeff,
+        const scalar cO, const scalar LO, const vector& UO,
+        const scalar cN, const scalar LN, const vector& UN
+    )
+    {
+        const scalar down = n & gHat;               // > 0: O lies above N
+        const scalar cAbove = down > 0 ? cO : cN;
+        const scalar load = (down > 0 ? LO : LN)*sqr(down);
+        if (load <= 0)
+        {
+            return scalar(0);
+        }
+        const vector jump(UN - UO);
+        const scalar gamma = mag(jump - n*(n & jump))*deltaCoeff;
+        return filmFaceViscosity(cAbove, load, gamma);
+    };
+
+    const labelUList& owner = mesh.owner();
+    const labelUList& neighbour = mesh.neighbour();
+    const surfaceVectorField n(mesh.Sf()/mesh.magSf());
+    const surfaceScalarField& deltaCoeffs = mesh.nonOrthDeltaCoeffs();
+    forAll(owner, facei)
+    {
+        const label o = owner[facei];
+        const label nb = neighbour[facei];
+        friction[facei] = faceValue
+        (
+            n[facei], deltaCoeffs[facei],
+            c[o], L[o], Us[o], c[nb], L[nb], Us[nb]
+        );
+    }
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& patch = mesh.boundary()[patchi];
+        const fvPatchVectorField& UsPatch = Us.boundaryField()[patchi];
+        const scalarField cO(c.boundaryField()[patchi].patchInternalField());
+        const scalarField LO(L.boundaryField()[patchi].patchInternalField());
+        const vectorField UO(UsPatch.patchInternalField());
+        const vectorField nf(patch.nf());
+        scalarField& patchFriction = friction.boundaryFieldRef()[patchi];
+        if (patch.coupled())
+        {
+            const scalarField cN(c.boundaryField()[patchi].patchNeighbourField());
+            const scalarField LN(L.boundaryField()[patchi].patchNeighbourField());
+            const vectorField UN(UsPatch.patchNeighbourField());
+            const scalarField& patchDelta = deltaCoeffs.boundaryField()[patchi];
+            forAll(patchFriction, facei)
+            {
+                patchFriction[facei] = faceValue
+                (
+                    nf[facei], patchDelta[facei],
+                    cO[facei], LO[facei], UO[facei], cN[facei], LN[facei], UN[facei]
+                );
+            }
+        }
+        else if (UsPatch.fixesValue())
+        {
+            // A no-slip wall (the bed) under the wall cell: sheared by the
+            // wall cell's slip over the wall distance
+            const vectorField wallValue(UsPatch);
+            const scalarField& patchDelta = patch.deltaCoeffs();
+            forAll(patchFriction, facei)
+            {
+                patchFriction[facei] = faceValue
+                (
+                    nf[facei], patchDelta[facei],
+                    cO[facei], LO[facei], UO[facei], 0, 0, wallValue[facei]
+                );
+            }
+        }
+    }
+    return tfriction;
 }
 
 

@@ -19,6 +19,14 @@ Description
     values are set after the zero-gradient update and are the ones the
     solid stress reads (docs/numerics.md, "Bed friction").
 
+    Grains resting in cells below c_o (a film: grainFilm) have no contact
+    pressure of their own in Eq. (13), yet press on what lies under them
+    with the load L. filmFriction gives the faces under every cell, and
+    the bed, Eq. (17) evaluated with that load as c p_s and the face's
+    shear rate: the Coulomb stress eta(I) L. The solver applies it where
+    it exceeds the interpolated viscosity, and to the motion across
+    gravity only (docs/numerics.md, "Partly filled cells").
+
     Regularisation (docs/numerics.md): D -> sqrt(D^2 + DSmall^2) in Eqs.
     (16)-(17), nu_sv capped at nuMax, and c capped at c_c - cGap in Eq. (16),
     whose (c_c - c)^-2 is singular at c_c.
@@ -40,6 +48,8 @@ SourceFiles
 #define granularRheology_H
 
 #include "volFields.H"
+#include "surfaceFields.H"
+#include "grainFilm.H"
 #include "closures/Parameters.hpp"
 
 namespace Foam
@@ -71,6 +81,9 @@ class granularRheology
         //- Solid kinematic viscosity nu_s = nu_sv, Eq. (17) [m2/s]
         volScalarField nus_;
 
+        //- Loads of the grains resting in cells below c_o
+        grainFilm film_;
+
 
     // Private Member Functions
 
@@ -88,16 +101,22 @@ class granularRheology
         //- wall face instead of the wall cell's
         void correctWallViscosity(const volScalarField& c, const volVectorField& Us);
 
+        //- Eq. (17) on a face carrying the load L [Pa] of the grains of a
+        //- cell at cFilm, sheared at gamma across the face: c rho_s nu_sv
+        scalar filmFaceViscosity(scalar cFilm, scalar L, scalar gamma) const;
+
 
 public:
 
     // Constructors
 
+        //- On mesh, with the parameters in dict, for material under gravity g
         granularRheology
         (
             const fvMesh& mesh,
             const dictionary& dict,
-            const gc::closures::Material& material
+            const gc::closures::Material& material,
+            const vector& g
         );
 
 
@@ -108,8 +127,15 @@ public:
             return params_;
         }
 
-        //- Re-evaluates every field from the concentration and solid velocity
-        void correct(const volScalarField& c, const volVectorField& Us);
+        //- Re-evaluates every field from the concentration, the solid
+        //- velocity and the force per unit volume that the grains' contacts
+        //- carry (submerged weight less the fluid's support) [N/m3]
+        void correct
+        (
+            const volScalarField& c,
+            const volVectorField& Us,
+            const volVectorField& grainLoad
+        );
 
         //- d(c p_se)/dc on faces as the secant between the two cells,
         //- (c p_se)_N - (c p_se)_O over c_N - c_O (the tangent where they are
@@ -122,6 +148,16 @@ public:
         const volScalarField& psr() const { return psr_; }
         const volScalarField& cPsePrime() const { return cPsePrime_; }
         const volScalarField& nus() const { return nus_; }
+
+        //- c rho_s nu_sv [kg/m/s] on the faces under each cell and on the
+        //- no-slip walls, with the load L of grainFilm as c p_s and the
+        //- face's shear rate; zero on the faces along gravity and on the
+        //- other boundaries
+        tmp<surfaceScalarField> filmFriction
+        (
+            const volScalarField& c,
+            const volVectorField& Us
+        ) const;
 };
 
 

@@ -23,7 +23,7 @@ const dimensionedScalar rhoF("rhoF", dimDensity, material.rhoF);
 const dimensionedScalar rhoS("rhoS", dimDensity, material.rhoS);
 const dimensionedScalar nuF("nuF", dimViscosity, material.nuF);
 
-granularRheology rheology(mesh, granularProperties, material);
+granularRheology rheology(mesh, granularProperties, material, g.value());
 const scalar cc = rheology.parameters().cc;
 const scalar c0 = rheology.parameters().c0;
 

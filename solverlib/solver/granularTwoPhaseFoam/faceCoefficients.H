@@ -4,9 +4,33 @@
 //   u_s = [(Af + K) R_s + K R_f] / Det,  u_f = [(As + K) R_f + K R_s] / Det
 //   Det = As Af + K (As + Af)  (no cancellation, however large K is)
 
+// The films' friction (momentumEqns.H) is a shear stress on faces across
+// gravity: it acts on the velocity components across gravity, so on a
+// face's flux in the share 1 - (n . g_hat)^2 of the face's normal that lies
+// across gravity; the settling of a film (the flux through a face across
+// gravity) does not feel it
+const surfaceScalarField filmShare
+(
+    "filmShare",
+    1 - sqr((mesh.Sf()/mesh.magSf()) & (g/mag(g)))
+);
+auto solidFaceValue = [&filmShare]
+(
+    const tmp<surfaceScalarField>& withFilm,
+    const tmp<surfaceScalarField>& bare
+)
+{
+    return filmShare*withFilm + (1 - filmShare)*bare;
+};
+
 const volScalarField As("As", UsEqn.A());
+const volScalarField AsBare("AsBare", UsEqnBare.A());
 const volScalarField Af("Af", UfEqn.A());
-const surfaceScalarField Asf("Asf", fvc::interpolate(As));
+const surfaceScalarField Asf
+(
+    "Asf",
+    solidFaceValue(fvc::interpolate(As), fvc::interpolate(AsBare))
+);
 const surfaceScalarField Aff("Aff", fvc::interpolate(Af));
 const surfaceScalarField Kf("Kf", fvc::interpolate(K));
 

@@ -15,12 +15,28 @@ const volScalarField alphaTurbulence(turbulence->correlation(tauP));
 const volScalarField muS("muS", c*rhoS*(rheology.nus() + turbulence->nust(alphaTurbulence)));
 const volScalarField muF("muF", alphaF*rhoF*(nuF + turbulence->nut()));
 
-fvVectorMatrix UsEqn
+fvVectorMatrix UsEqnBare
 (
     cEff()*rhoS*(fvm::ddt(Us) + fvm::div(phis, Us) - fvm::Sp(fvc::div(phis), Us))
   - fvm::laplacian(muS, Us)
   - fvc::div(muS*dev2(T(fvc::grad(Us))))
 );
+
+// Under a film of grains below c_o a face carries at least the Coulomb
+// friction of the film's load (granularRheology::filmFriction): the excess
+// over the interpolated mu_s, as a matrix of its own, because it is a shear
+// stress on faces across gravity and must not hold the film up against its
+// weight (faceCoefficients.H applies it to the fluxes across gravity only)
+const surfaceScalarField muFilm
+(
+    "muFilm",
+    max
+    (
+        rheology.filmFriction(c, Us) - fvc::interpolate(muS),
+        dimensionedScalar("zero", dimDynamicViscosity, 0)
+    )
+);
+fvVectorMatrix UsEqn(UsEqnBare - fvm::laplacian(muFilm, Us));
 
 fvVectorMatrix UfEqn
 (
@@ -29,6 +45,7 @@ fvVectorMatrix UfEqn
   - fvc::div(muF*dev2(T(fvc::grad(Uf))))
 );
 
+UsEqnBare.relax();
 UsEqn.relax();
 UfEqn.relax();
 
@@ -52,14 +69,25 @@ if (pimple.momentumPredictor())
     // Both phases get the mixture increment W - u_s: their slip is kept.
     // (A solid-only predictor, drag implicit against a lagged fluid, answers
     // a force with 1/K instead of (1 - c)^2/K and diverged in Case 3.)
+    // The films' friction acts across gravity only, as in the face system:
+    // the component along gravity is solved without it.
     const volScalarField AfDiag("AfDiag", UfEqn.A());
     const volVectorField UsCurrent("UsCurrent", Us);
-    solve
+    const volVectorField mixtureSource
     (
-        UsEqn + fvm::Sp(AfDiag, Us)
-     == reconstruct(solidForces + fluidForces)
-      + AfDiag*UsCurrent - (UfEqn & Uf)
+        "mixtureSource",
+        reconstruct(solidForces + fluidForces) + AfDiag*UsCurrent - (UfEqn & Uf)
     );
+    solve(UsEqnBare + fvm::Sp(AfDiag, Us) == mixtureSource);
+    if (max(muFilm).value() > 0)
+    {
+        const vector gHat(g.value()/mag(g.value()));
+        const volVectorField alongGravity("alongGravity", gHat*(gHat & Us));
+        Us = UsCurrent;
+        solve(UsEqn + fvm::Sp(AfDiag, Us) == mixtureSource);
+        Us += alongGravity - gHat*(gHat & Us);
+        Us.correctBoundaryConditions();
+    }
     Uf += Us - UsCurrent;
     Uf.correctBoundaryConditions();
 }

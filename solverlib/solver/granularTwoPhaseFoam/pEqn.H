@@ -13,7 +13,11 @@
     const surfaceScalarField Rs
     (
         "Rs",
-        Asf*fvc::flux(constrainHbyA(UsEqn.H()/As, Us, p_rgh))
+        solidFaceValue
+        (
+            fvc::interpolate(As)*fvc::flux(constrainHbyA(UsEqn.H()/As, Us, p_rgh)),
+            fvc::interpolate(AsBare)*fvc::flux(constrainHbyA(UsEqnBare.H()/AsBare, Us, p_rgh))
+        )
       + fvc::interpolate(cEff*rhoS)*fvc::ddtCorr(Us, phis)
       + solidBodyForces
     );
@@ -44,7 +48,11 @@
         (
             eliminateDrag
             (
-                fvc::interpolate(As - UsEqn.H1()),
+                solidFaceValue
+                (
+                    fvc::interpolate(As - UsEqn.H1()),
+                    fvc::interpolate(AsBare - UsEqnBare.H1())
+                ),
                 fvc::interpolate(Af - UfEqn.H1())
             )
         );

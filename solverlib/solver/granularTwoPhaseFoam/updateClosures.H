@@ -10,5 +10,14 @@
     K = max(c, cResidual)*rhoS/tauP;
     K.correctBoundaryConditions();
 
-    rheology.correct(c, Us);
+    // What the grains' contacts must carry, per unit volume: their submerged
+    // weight less the fluid's support, pore-pressure gradient and drag
+    // (Eq. 4); the bed's friction takes the load of a partly filled bed
+    // cell from it (granularRheology)
+    const volVectorField grainLoad
+    (
+        "grainLoad",
+        c*(rhoS - rhoF)*g - c*fvc::grad(p_rgh) + K*(Uf - Us)
+    );
+    rheology.correct(c, Us, grainLoad);
 }
