@@ -83,7 +83,7 @@ if (pimple.momentumPredictor())
     {
         const vector gHat(g.value()/mag(g.value()));
         const volVectorField alongGravity("alongGravity", gHat*(gHat & Us));
-        Us = UsCurrent;
+        // From the solution without the films: they change it only near them
         solve(UsEqn + fvm::Sp(AfDiag, Us) == mixtureSource);
         Us += alongGravity - gHat*(gHat & Us);
         Us.correctBoundaryConditions();
