@@ -64,6 +64,7 @@ add_solver_spec_test(outerLoopConverges outer_loop_test.sh case2-loose.ini)
 add_solver_spec_test(denseDilatancySmoke dense_smoke_test.sh case3-dense.ini)
 add_solver_spec_test(bedAtRest bed_at_rest_test.sh static-pile.ini)
 add_solver_spec_test(pileAtRest pile_at_rest_test.sh static-pile.ini)
+add_solver_spec_test(filmStops film_stops_test.sh static-pile.ini)
 add_test(NAME openfoam.generate.dictionariesParse
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/generated_case_test.sh ${PROJECT_SOURCE_DIR}/cases ${GC_TEST_CASES})
 set_tests_properties(openfoam.generate.dictionariesParse PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")

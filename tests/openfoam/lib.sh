@@ -109,16 +109,21 @@ max_vector_magnitude() {
 }
 
 # Largest grain speed in time directory $1 among the cells with c above $2
-# (the cells beside a deposit hold no grains, and their Us is the fluid's)
+# (the cells beside a deposit hold no grains, and their Us is the fluid's);
+# with $3 (1-3), of that velocity component only
 max_grain_speed() {
-    awk -v level="$2" '
+    awk -v level="$2" -v component="${3:-0}" '
         FNR == 1 { file++ }
         /^internalField/ { inside = 1; n = 0; started = 0; next }
         inside && !started && /^[(]/ { started = 1; next }
         inside && started && /^[)]/ { inside = 0; next }
         inside && started {
             if (file == 1) c[n] = $1
-            else { gsub(/[()]/, ""); m2 = $1 * $1 + $2 * $2 + $3 * $3; if (c[n] > level && m2 > m) m = m2 }
+            else {
+                gsub(/[()]/, "")
+                m2 = component ? $component * $component : $1 * $1 + $2 * $2 + $3 * $3
+                if (c[n] > level && m2 > m) m = m2
+            }
             n++
         }
         END { printf "%.6g\n", sqrt(m) }' "$1/c" "$1/Us"
