@@ -22,11 +22,12 @@ fvVectorMatrix UsEqnBare
   - fvc::div(muS*dev2(T(fvc::grad(Us))))
 );
 
-// Under a film of grains below c_o a face carries at least the Coulomb
-// friction of the film's load (granularRheology::filmFriction): the excess
-// over the interpolated mu_s, as a matrix of its own, because it is a shear
-// stress on faces across gravity and must not hold the film up against its
-// weight (faceCoefficients.H applies it to the fluxes across gravity only)
+// The face under a cell, and the bed, carry at least the Coulomb friction
+// of the load of the cell's grains and of the film of grains below c_o
+// resting on them (granularRheology::filmFriction): the excess over the
+// interpolated mu_s, as a matrix of its own, because it is a shear stress
+// on faces across gravity and must not hold a film up against its weight
+// (faceCoefficients.H applies it to the fluxes across gravity only)
 const surfaceScalarField muFilm
 (
     "muFilm",

@@ -12,8 +12,8 @@
 
     // What the grains' contacts must carry, per unit volume: their submerged
     // weight less the fluid's support, pore-pressure gradient and drag
-    // (Eq. 4); the bed's friction takes the load of a partly filled bed
-    // cell from it (granularRheology)
+    // (Eq. 4); the friction of partly filled cells takes their load from
+    // it (grainFilm, granularRheology::filmFriction)
     const volVectorField grainLoad
     (
         "grainLoad",
