@@ -42,6 +42,18 @@ Foam::scalar secantStiffness
     return Foam::mag(dc) > 1e-9 ? (cN*pseN - cO*pseO)/dc : tangent;
 }
 
+// Shear rate across a face from the jump of the velocity over it, with
+// deltaCoeff the inverse distance: the jump's part along the face
+Foam::scalar tangentialShearRate
+(
+    const Foam::vector& jump,
+    const Foam::vector& n,
+    const Foam::scalar deltaCoeff
+)
+{
+    return Foam::mag(jump - n*(n & jump))*deltaCoeff;
+}
+
 } // End anonymous namespace
 
 
@@ -138,15 +150,18 @@ void Foam::granularRheology::correctWallViscosity
         // cell over the wall distance: D = gamma/2 in simple shear
         const vectorField n(UsWall.patch().nf());
         const vectorField slip(UsWall.patchInternalField() - UsWall);
-        const scalarField gamma(mag(slip - n*(n & slip))*UsWall.patch().deltaCoeffs());
+        const scalarField& deltaCoeffs = UsWall.patch().deltaCoeffs();
         const scalarField cWall(c.boundaryField()[patchi].patchInternalField());
         const scalarField pseWall(wallElasticPressure(c, patchi));
         scalarField& nusWall = nus_.boundaryFieldRef()[patchi];
         forAll(nusWall, facei)
         {
-            const scalar ci = max(cWall[facei], scalar(0));
-            const scalar D = sqrt(sqr(0.5*gamma[facei]) + sqr(DSmall_));
-            nusWall[facei] = viscosity(ci, pseWall[facei], rheologicalPressure(ci, D), D);
+            nusWall[facei] = simpleShearViscosity
+            (
+                max(cWall[facei], scalar(0)),
+                pseWall[facei],
+                tangentialShearRate(slip[facei], n[facei], deltaCoeffs[facei])
+            );
         }
     }
 }
@@ -214,6 +229,19 @@ Foam::scalar Foam::granularRheology::viscosity
 }
 
 
+Foam::scalar Foam::granularRheology::simpleShearViscosity
+(
+    const scalar c,
+    const scalar pse,
+    const scalar gamma
+) const
+{
+    // Simple shear: D = gamma/2
+    const scalar D = sqrt(sqr(0.5*gamma) + sqr(DSmall_));
+    return viscosity(c, pse, rheologicalPressure(c, D), D);
+}
+
+
 Foam::scalar Foam::granularRheology::filmFaceViscosity
 (
     const scalar cFilm,
@@ -221,10 +249,8 @@ Foam::scalar Foam::granularRheology::filmFaceViscosity
     const scalar gamma
 ) const
 {
-    // Simple shear across the face: D = gamma/2 (as on the bed)
     const scalar cf = max(cFilm, SMALL);
-    const scalar D = sqrt(sqr(0.5*gamma) + sqr(DSmall_));
-    return cf*material_.rhoS*viscosity(cf, L/cf, rheologicalPressure(cf, D), D);
+    return cf*material_.rhoS*simpleShearViscosity(cf, L/cf, gamma);
 }
 
 
@@ -265,9 +291,7 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::filmFriction
         {
             return scalar(0);
         }
-        const vector jump(UN - UO);
-        const scalar gamma = mag(jump - n*(n & jump))*deltaCoeff;
-        return filmFaceViscosity(cAbove, load, gamma);
+        return filmFaceViscosity(cAbove, load, tangentialShearRate(UN - UO, n, deltaCoeff));
     };
 
     const labelUList& owner = mesh.owner();

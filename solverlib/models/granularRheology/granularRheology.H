@@ -101,6 +101,10 @@ class granularRheology
         //- wall face instead of the wall cell's
         void correctWallViscosity(const volScalarField& c, const volVectorField& Us);
 
+        //- nu_sv of Eq. (17) in simple shear at rate gamma (D = gamma/2),
+        //- for grains at c under the elastic pressure pse
+        scalar simpleShearViscosity(scalar c, scalar pse, scalar gamma) const;
+
         //- Eq. (17) on a face carrying the load L [Pa] of the grains of a
         //- cell at cFilm, sheared at gamma across the face: c rho_s nu_sv
         scalar filmFaceViscosity(scalar cFilm, scalar L, scalar gamma) const;
