@@ -72,19 +72,18 @@ void Foam::grainFilm::correct
 {
     const scalarField ownLoad((f.primitiveField() & gHat_)*thickness_);
     const scalarField film(neg(c.primitiveField() - c0));
-    for (label sweepi = 0; sweepi < maxSweeps; ++sweepi)
+    bool settled = false;
+    for (label sweepi = 0; sweepi < maxSweeps && !settled; ++sweepi)
     {
         passed_.correctBoundaryConditions();
         const scalar change = sweep(ownLoad, film);
-        if (!Pstream::parRun() || returnReduce(change, maxOp<scalar>()) < converged)
-        {
-            load_.correctBoundaryConditions();
-            passed_.correctBoundaryConditions();
-            return;
-        }
+        settled = !Pstream::parRun() || returnReduce(change, maxOp<scalar>()) < converged;
     }
-    WarningInFunction
-        << "film loads still changing after " << maxSweeps << " sweeps" << endl;
+    if (!settled)
+    {
+        WarningInFunction
+            << "film loads still changing after " << maxSweeps << " sweeps" << endl;
+    }
     load_.correctBoundaryConditions();
     passed_.correctBoundaryConditions();
 }
