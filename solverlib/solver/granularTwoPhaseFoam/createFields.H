@@ -24,6 +24,12 @@ const dimensionedScalar rhoS("rhoS", dimDensity, material.rhoS);
 const dimensionedScalar nuF("nuF", dimViscosity, material.nuF);
 
 granularRheology rheology(mesh, granularProperties, material, g.value());
+
+// Unit vector along gravity, and the share 1 - (n . g_hat)^2 of each face's
+// normal that lies across gravity: the part of a face's flux that the films'
+// friction acts on (momentumEqns.H, faceCoefficients.H). The mesh is static.
+const vector gHat(g.value()/mag(g.value()));
+const surfaceScalarField filmShare("filmShare", 1 - sqr((mesh.Sf()/mesh.magSf()) & gHat));
 const scalar cc = rheology.parameters().cc;
 const scalar c0 = rheology.parameters().c0;
 

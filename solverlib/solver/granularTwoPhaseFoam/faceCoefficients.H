@@ -6,14 +6,9 @@
 
 // The films' friction (momentumEqns.H) is a shear stress on faces across
 // gravity: it acts on the velocity components across gravity, so on a
-// face's flux in the share 1 - (n . g_hat)^2 of the face's normal that lies
-// across gravity; the settling of a film (the flux through a face across
-// gravity) does not feel it
-const surfaceScalarField filmShare
-(
-    "filmShare",
-    1 - sqr((mesh.Sf()/mesh.magSf()) & (g/mag(g)))
-);
+// face's flux in the share filmShare (createFields.H) of the face's normal
+// that lies across gravity; the settling of a film (the flux through a face
+// across gravity) does not feel it
 auto solidFaceValue = [&filmShare]
 (
     const tmp<surfaceScalarField>& withFilm,

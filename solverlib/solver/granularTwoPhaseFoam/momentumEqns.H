@@ -82,7 +82,6 @@ if (pimple.momentumPredictor())
     solve(UsEqnBare + fvm::Sp(AfDiag, Us) == mixtureSource);
     if (max(muFilm).value() > 0)
     {
-        const vector gHat(g.value()/mag(g.value()));
         const volVectorField alongGravity("alongGravity", gHat*(gHat & Us));
         // From the solution without the films: they change it only near them
         solve(UsEqn + fvm::Sp(AfDiag, Us) == mixtureSource);
