@@ -65,7 +65,7 @@ diagnostics_column() {
 
 # solid_mass_change <case>: |relative solid mass change| the solver logged last
 solid_mass_change() {
-    grep "Solid mass relative change" "$1/log.solver" | tail -1 | awk '{print ($NF < 0 ? -$NF : $NF)}'
+    distance "$(grep "Solid mass relative change" "$1/log.solver" | tail -1 | awk '{print $NF}')"
 }
 
 # distance <a> [b]: |a - b| (b defaults to 0)
