@@ -30,6 +30,17 @@ granularRheology rheology(mesh, granularProperties, material, g.value());
 // friction acts on (momentumEqns.H, faceCoefficients.H). The mesh is static.
 const vector gHat(g.value()/mag(g.value()));
 const surfaceScalarField filmShare("filmShare", 1 - sqr((mesh.Sf()/mesh.magSf()) & gHat));
+// The coordinate axis gravity lies along (-1: none) and the others: the
+// mixture predictor solves them from different matrices (momentumEqns.H)
+const label gAxis(gravityAxis(gHat));
+labelList acrossGravity;
+for (label cmpt = 0; cmpt < label(vector::nComponents); ++cmpt)
+{
+    if (cmpt != gAxis)
+    {
+        acrossGravity.append(cmpt);
+    }
+}
 const scalar cc = rheology.parameters().cc;
 const scalar c0 = rheology.parameters().c0;
 

@@ -29,7 +29,9 @@ Usage
     granularTwoPhaseFoam [-parallel]
     with constant/granularProperties (see granularProperties.H,
     particleResponseTime.H, granularRheology.H, fluidTurbulence.H) and, in controlDict,
-    maxCo, maxCoDense (c > c_o), maxDeltaT, minDeltaT.
+    maxCo, maxCoDense (c > c_o), maxDeltaT, minDeltaT. The steps of the
+    loop are timed with "profiling { active true; }" in controlDict
+    (written to <time>/uniform/profiling; docs/performance.md).
 
 \*---------------------------------------------------------------------------*/
 
@@ -44,6 +46,7 @@ Usage
 #include "fluidTurbulence.H"
 #include "faceReconstruction.H"
 #include "timeStepLanding.H"
+#include "componentSolve.H"
 
 #include <cmath>
 
@@ -86,22 +89,30 @@ int main(int argc, char *argv[])
         while (pimple.loop())
         {
             // 1. Solid mass, Eq. (3)
+            addProfiling(solidMass, "granularTwoPhaseFoam::solidMass");
             #include "solidMassEqn.H"
             #include "checkConcentration.H"
+            endProfiling(solidMass);
 
             // 2. Drag and solid stress at the new concentration
+            addProfiling(closures, "granularTwoPhaseFoam::closures");
             #include "updateClosures.H"
+            endProfiling(closures);
 
             // 3. Momentum, Eqs. (2) and (4), without drag and face forces;
             //    mixture predictor
+            addProfiling(momentum, "granularTwoPhaseFoam::momentum");
             #include "momentumEqns.H"
             #include "faceCoefficients.H"
+            endProfiling(momentum);
 
             // 4. Pore pressure and fluxes, drag implicit for both phases
+            addProfiling(pressure, "granularTwoPhaseFoam::pressure");
             while (pimple.correct())
             {
                 #include "pEqn.H"
             }
+            endProfiling(pressure);
 
             // 5. Fluid turbulence, Eqs. (5)-(6)
             if (pimple.turbCorr())

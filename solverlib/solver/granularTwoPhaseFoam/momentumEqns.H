@@ -79,14 +79,28 @@ if (pimple.momentumPredictor())
         "mixtureSource",
         reconstruct(solidForces + fluidForces) + AfDiag*UsCurrent - (UfEqn & Uf)
     );
-    solve(UsEqnBare + fvm::Sp(AfDiag, Us) == mixtureSource);
-    if (max(muFilm).value() > 0)
+    fvVectorMatrix predictorBare(UsEqnBare + fvm::Sp(AfDiag, Us) == mixtureSource);
+    if (max(muFilm).value() == 0)
     {
-        const volVectorField alongGravity("alongGravity", gHat*(gHat & Us));
-        // From the solution without the films: they change it only near them
-        solve(UsEqn + fvm::Sp(AfDiag, Us) == mixtureSource);
-        Us += alongGravity - gHat*(gHat & Us);
-        Us.correctBoundaryConditions();
+        predictorBare.solve();
+    }
+    else
+    {
+        fvVectorMatrix predictorFilms(UsEqn + fvm::Sp(AfDiag, Us) == mixtureSource);
+        if (gAxis >= 0)
+        {
+            solveComponents(predictorBare, labelList({gAxis}));
+            solveComponents(predictorFilms, acrossGravity);
+        }
+        else
+        {
+            // Gravity along no axis: both solved whole, and projected
+            predictorBare.solve();
+            const volVectorField alongGravity("alongGravity", gHat*(gHat & Us));
+            predictorFilms.solve();
+            Us += alongGravity - gHat*(gHat & Us);
+            Us.correctBoundaryConditions();
+        }
     }
     Uf += Us - UsCurrent;
     Uf.correctBoundaryConditions();
