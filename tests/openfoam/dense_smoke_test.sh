@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Case 3 (dense column, c_i = 0.58) on the 2 mm grid for its first 0.5 s
-# (about 20 s of wall time): the column dilates, c_max falling from 0.58 to
+# (about 40 s of wall time, 6 outer correctors): the column dilates, c_max falling from 0.58 to
 # about 0.565 (Fig. 8b); the pore pressure inside it is strongly negative,
 # of the order of ten times the loose case's maximum of some 200 Pa
 # (Fig. 12); it stays put (H, L near their initial values); solid mass is

@@ -46,7 +46,7 @@ struct CaseSpec {
     } time;
     struct Regularisation {
         double DSmall = 1e-6;
-        double nuMax = 1.0;
+        double nuMax = 10.0;
         double cGap = 1e-3;
         double cResidual = 1e-6;
     } regularisation;
