@@ -10,7 +10,7 @@
 # carries the risers' grains into the empty cells beside them
 # (docs/numerics.md, "Static pile"). With both taken away, gravity, the
 # elastic pressure on every face and the friction of the slope and of the
-# bed must balance: the grains stay still (below 5e-5 m/s; 7.7e-6
+# bed must balance: the grains stay still (below 5e-5 m/s; 5.8e-6
 # measured) and the front and height do not move. With the paper's eta_1 =
 # 0.43 the same pile fails (grains at 0.18 m/s, L +9 mm by 0.2 s), and so
 # does it with the wall cell's own viscosity on the bed (grains at 0.014
