@@ -21,11 +21,11 @@ auto solidFaceValue = [&filmShare]
 const volScalarField As("As", UsEqn.A());
 const volScalarField AsBare("AsBare", UsEqnBare.A());
 const volScalarField Af("Af", UfEqn.A());
-const surfaceScalarField Asf
-(
-    "Asf",
-    solidFaceValue(fvc::interpolate(As), fvc::interpolate(AsBare))
-);
+// The solid diagonal on faces, with the films' friction and without (pEqn.H
+// weighs the two H operators by them), and blended
+const surfaceScalarField AsfFilms("AsfFilms", fvc::interpolate(As));
+const surfaceScalarField AsfBare("AsfBare", fvc::interpolate(AsBare));
+const surfaceScalarField Asf("Asf", solidFaceValue(AsfFilms, AsfBare));
 const surfaceScalarField Aff("Aff", fvc::interpolate(Af));
 const surfaceScalarField Kf("Kf", fvc::interpolate(K));
 

@@ -15,8 +15,8 @@
         "Rs",
         solidFaceValue
         (
-            fvc::interpolate(As)*fvc::flux(constrainHbyA(UsEqn.H()/As, Us, p_rgh)),
-            fvc::interpolate(AsBare)*fvc::flux(constrainHbyA(UsEqnBare.H()/AsBare, Us, p_rgh))
+            AsfFilms*fvc::flux(constrainHbyA(UsEqn.H()/As, Us, p_rgh)),
+            AsfBare*fvc::flux(constrainHbyA(UsEqnBare.H()/AsBare, Us, p_rgh))
         )
       + fvc::interpolate(cEff*rhoS)*fvc::ddtCorr(Us, phis)
       + solidBodyForces
