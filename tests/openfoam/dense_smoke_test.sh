@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Case 3 (dense column, c_i = 0.58) on the 2 mm grid for its first 0.5 s
-# (about 40 s of wall time, 6 outer correctors): the column dilates, c_max falling from 0.58 to
-# about 0.565 (Fig. 8b); the pore pressure inside it is strongly negative,
-# of the order of ten times the loose case's maximum of some 200 Pa
-# (Fig. 12); it stays put (H, L near their initial values); solid mass is
-# conserved.
+# (about 60 s of wall time): the column dilates, c_max falling from 0.58 to
+# about 0.565 (Fig. 8b), and no packed row is pushed towards c_c on the way
+# (without the maxDeltaC step limit the top row reached c_c = 0.585 within
+# 0.015 s with 3 outer correctors, docs/numerics.md, "Time step"); the
+# pore pressure inside it is strongly negative, of the order of ten times
+# the loose case's maximum of some 200 Pa (Fig. 12); it stays put (H, L
+# near their initial values); solid mass is conserved.
 # Usage: dense_smoke_test.sh <case3-dense spec> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -15,6 +17,7 @@ run_solver "$case_dir"
 
 mass=$(solid_mass_change "$case_dir")
 check "relative solid mass change" "$mass" lt 1e-5
+check "largest c after any solid mass solve [-]" "$(max_solid_fraction "$case_dir")" lt 0.581
 c_early=$(diagnostics_column "$case_dir" c_max 0.1)
 c_late=$(diagnostics_column "$case_dir" c_max)
 check "c_max at 0.1 s below c_i [-]" "$c_early" lt 0.579

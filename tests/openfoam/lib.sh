@@ -85,10 +85,13 @@ check() {
     }'
 }
 
-# Largest "deltaT = x" the solver chose, and largest Courant number it
-# printed, over the whole log of case $1
+# Largest "deltaT = x" the solver chose, largest c after any solid mass
+# solve, and largest Courant number it printed, over the whole log of case $1
 max_delta_t() {
     awk '/^deltaT = /{ if ($3 > m) m = $3 } END { printf "%.10g\n", m }' "$1/log.solver"
+}
+max_solid_fraction() {
+    awk '/^Solid fraction: min/{ if ($NF > m) m = $NF } END { printf "%.10g\n", m }' "$1/log.solver"
 }
 max_courant() {
     awk '/^Courant Number max:/{ if ($4 > m) m = $4 } END { printf "%.10g\n", m }' "$1/log.solver"

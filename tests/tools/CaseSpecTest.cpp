@@ -103,6 +103,9 @@ TEST(CaseSpec, OutOfRangeValuesNameKeyAndRange) {
     EXPECT_NE(errorOf(kCases / "static-pile.ini", {"pile_slope=-0.1"})
                   .find("geometry.pile_slope = -0.1 is out of range: allowed >= 0"),
               std::string::npos);
+    EXPECT_NE(errorOf(loose, {"max_delta_c=0"})
+                  .find("time.max_delta_c = 0 is out of range: allowed 0 < max_delta_c <= 1"),
+              std::string::npos);
     EXPECT_NE(errorOf(loose, {"mixture_predictor=2"})
                   .find("time.mixture_predictor = 2 is out of range: allowed 0 or 1"),
               std::string::npos);
@@ -143,6 +146,7 @@ TEST(CaseWriter, DictionariesCarryTheSpecValues) {
     EXPECT_NE(files.at("system/setFieldsDict").find("volScalarFieldValue c 0.58 )"), std::string::npos);
     EXPECT_NE(files.at("system/blockMeshDict").find("(150 50 1)"), std::string::npos);
     EXPECT_NE(files.at("system/controlDict").find("endTime         12;"), std::string::npos);
+    EXPECT_NE(files.at("system/controlDict").find("maxDeltaC       0.0005;"), std::string::npos);
 }
 
 TEST(CaseWriter, MixturePredictorSwitchesPredictorAndSimplecTogether) {

@@ -81,6 +81,7 @@ int main(int argc, char *argv[])
     {
         #include "readPhaseTimeControls.H"
         #include "phaseCourantNo.H"
+        #include "denseConcentrationChange.H"
         #include "setPhaseDeltaT.H"
 
         ++runTime;

@@ -55,6 +55,7 @@ const std::vector<NumericKey>& numericKeys() {
         {"time.diagnostics_interval", [](CaseSpec& s) -> double& { return s.time.diagnosticsInterval; }},
         {"time.max_co", [](CaseSpec& s) -> double& { return s.time.maxCo; }},
         {"time.max_co_dense", [](CaseSpec& s) -> double& { return s.time.maxCoDense; }},
+        {"time.max_delta_c", [](CaseSpec& s) -> double& { return s.time.maxDeltaC; }},
         {"time.max_delta_t", [](CaseSpec& s) -> double& { return s.time.maxDeltaT; }},
         {"time.min_delta_t", [](CaseSpec& s) -> double& { return s.time.minDeltaT; }},
         {"time.outer_correctors", [](CaseSpec& s) -> double& { return s.time.outerCorrectors; }},
@@ -188,6 +189,8 @@ void validate(const CaseSpec& s, const std::string& where) {
     require(t.maxCo > 0 && t.maxCo <= 1, where, "time.max_co", t.maxCo, "0 < max_co <= 1");
     require(t.maxCoDense > 0 && t.maxCoDense <= 1, where, "time.max_co_dense", t.maxCoDense,
             "0 < max_co_dense <= 1");
+    require(t.maxDeltaC > 0 && t.maxDeltaC <= 1, where, "time.max_delta_c", t.maxDeltaC,
+            "0 < max_delta_c <= 1");
     require(t.maxDeltaT > t.minDeltaT && t.minDeltaT > 0, where, "time.max_delta_t", t.maxDeltaT,
             "> min_delta_t > 0");
     require(t.outerCorrectors >= 1 && t.outerCorrectors == std::floor(t.outerCorrectors), where,

@@ -115,16 +115,17 @@ std::string controlDict(const CaseSpec& s) {
         "writeControl    adjustableRunTime;\nwriteInterval   {:.10g};\npurgeWrite      0;\n"
         "writeFormat     ascii;\nwritePrecision  8;\ntimeFormat      general;\ntimePrecision   6;\n"
         "runTimeModifiable yes;\n\nadjustTimeStep  yes;\nmaxCo           {:.10g};\n"
-        "maxCoDense      {:.10g};\nmaxDeltaT       {:.10g};\nminDeltaT       {:.10g};\n\n"
+        "maxCoDense      {:.10g};\nmaxDeltaC       {:.10g};\nmaxDeltaT       {:.10g};\n"
+        "minDeltaT       {:.10g};\n\n"
         "functions\n{{\n    collapse\n    {{\n        type            collapseDiagnostics;\n"
         "        libs            (\"{}\");\n"
         "        writeControl    adjustableRunTime;\n        writeInterval   {:.10g};\n"
         "        c               c;\n        p               p;\n        rhoF            {:.10g};\n"
         "        rhoS            {:.10g};\n        levels          (0.5 0.1);\n"
         "        bedProbes       ({:.10g});\n    }}\n}}\n",
-        t.end, std::min(1e-5, t.maxDeltaT), t.writeInterval, t.maxCo, t.maxCoDense, t.maxDeltaT,
-        t.minDeltaT, functionObjectsLibrary(), t.diagnosticsInterval, s.material.rhoF, s.material.rhoS,
-        fmt::join(s.bedProbes, " "));
+        t.end, std::min(1e-5, t.maxDeltaT), t.writeInterval, t.maxCo, t.maxCoDense, t.maxDeltaC,
+        t.maxDeltaT, t.minDeltaT, functionObjectsLibrary(), t.diagnosticsInterval, s.material.rhoF,
+        s.material.rhoS, fmt::join(s.bedProbes, " "));
 }
 
 // The column is set by setFields on a zero c; a pile is written into 0/c
