@@ -8,6 +8,7 @@ add_library(gc_pipeline STATIC
     src/cli/Options.cpp
     src/commands/bench/Bench.cpp
     src/commands/campaign/Campaign.cpp
+    src/commands/campaign/GridCampaign.cpp
     src/commands/campaign/SensitivityCampaign.cpp
     src/commands/closures/Cr.cpp
     src/commands/closures/Plot.cpp
@@ -28,6 +29,7 @@ add_library(gc_pipeline STATIC
     src/core/Comparison.cpp
     src/core/Extraction.cpp
     src/core/Gnuplot.cpp
+    src/core/GridConvergence.cpp
     src/core/Hdf5File.cpp
     src/core/IniFile.cpp
     src/core/LocalEngine.cpp

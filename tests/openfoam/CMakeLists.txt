@@ -83,6 +83,9 @@ set_tests_properties(openfoam.run.localEngine PROPERTIES ENVIRONMENT "${GC_SOLVE
 add_test(NAME openfoam.campaign.validateEndToEnd
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh ${GC_REFERENCE_DATA_DIR} ${GC_TEST_CASES})
 set_tests_properties(openfoam.campaign.validateEndToEnd PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)
+add_test(NAME openfoam.campaign.gridEndToEnd
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/grid_campaign_test.sh ${GC_TEST_CASES})
+set_tests_properties(openfoam.campaign.gridEndToEnd PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)
 
 # The SLURM engine against a real single-node SLURM the test starts itself
 # (skipped, exit 77, only where SLURM is not installed or not root).

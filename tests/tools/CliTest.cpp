@@ -120,6 +120,20 @@ TEST(Cli, ValuesOutOfRangeAreInvalidInput) {
     EXPECT_NE(r.err.find("use --vary rep"), std::string::npos);
 }
 
+TEST(Cli, GridCampaignRefusesAGridThatCutsTheColumnBeforeWritingAnything) {
+    const std::string out = ::testing::TempDir() + "/gc-grid-refused";
+    std::filesystem::remove_all(out);
+    const auto r = collapse({"campaign", "grid", "--out", out, "--packing", "dense", "--cell-sizes",
+                             "0.002", "0.004", "0.005"});
+    EXPECT_EQ(r.code, kInvalid) << r.err;
+    EXPECT_NE(r.err.find("mesh.cell_size = 0.004 does not tile the column"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << "the 2 mm case was written before the check";
+    const auto same = collapse({"campaign", "grid", "--out", out, "--packing", "dense", "--cell-sizes",
+                                "0.002", "0.002", "0.001"});
+    EXPECT_EQ(same.code, kInvalid);
+    EXPECT_NE(same.err.find("--cell-sizes: every grid must be different"), std::string::npos) << same.err;
+}
+
 TEST(Cli, HelpListsCommandsAndOptions) {
     auto r = collapse({"--help"});
     EXPECT_EQ(r.code, 0);

@@ -157,11 +157,6 @@ void require(bool ok, const std::string& where, const std::string& key, double v
     }
 }
 
-bool isMultiple(double length, double cell) {
-    const double n = length / cell;
-    return std::abs(n - std::round(n)) < 1e-6 * n;
-}
-
 void validate(const CaseSpec& s, const std::string& where) {
     try {
         closures::validate(s.material);
@@ -213,6 +208,11 @@ void validate(const CaseSpec& s, const std::string& where) {
 }
 
 }  // namespace
+
+bool isMultiple(double length, double cell) {
+    const double n = length / cell;
+    return std::abs(n - std::round(n)) < 1e-6 * n;
+}
 
 int CaseSpec::cellsX() const { return static_cast<int>(std::lround(geometry.tankLength / cellSize)); }
 int CaseSpec::cellsY() const { return static_cast<int>(std::lround(geometry.tankHeight / cellSize)); }

@@ -68,6 +68,9 @@ struct CaseSpec {
 // values or range.
 CaseSpec readCaseSpec(const std::filesystem::path& path, const std::vector<std::string>& overrides);
 
+// Whether `length` is a whole number of cells of size `cell` (to 1e-6 of a cell).
+bool isMultiple(double length, double cell);
+
 // Every key with its resolved value, one "section.key = value" per line in a
 // fixed order: the record of what a case directory was generated from.
 std::string canonicalText(const CaseSpec& spec);

@@ -6,15 +6,19 @@
 #include "cli/Interrupt.hpp"
 #include "cli/Options.hpp"
 #include "core/CaseWriter.hpp"
+#include "core/Comparison.hpp"
 #include "core/Errors.hpp"
 #include "core/Extraction.hpp"
 #include "core/Report.hpp"
+#include "core/RunResults.hpp"
 #include "core/RunState.hpp"
 #include "core/Table.hpp"
 
 #include <fmt/ostream.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+#include <limits>
 
 namespace gc::cli {
 
@@ -98,6 +102,19 @@ int validateCampaign(const Args& args, Context& ctx) {
 
 }  // namespace
 
+PackingCase packingCase(const std::string& packing) {
+    if (packing == "loose") return {"case2-loose.ini", "table3", 0.66};
+    if (packing == "dense") return {"case3-dense.ini", "table4", 9.0};
+    throw InputError(fmt::format("--packing '{}': valid packings are loose, dense", packing));
+}
+
+double finishedRunValue(const fs::path& run, const std::string& column, double t) {
+    if (readRunState(run).status != RunStatus::Done) return std::numeric_limits<double>::quiet_NaN();
+    const auto s = readRunResults(run).series(column);
+    return t <= s.back().x + 1e-9 ? interpolate(s, std::min(t, s.back().x))
+                                  : std::numeric_limits<double>::quiet_NaN();
+}
+
 void addCampaignOptions(po::options_description& desc, CampaignOptions& o) {
     desc.add_options()
         ("cases", po::value(&o.cases)->default_value(o.cases), "folder of the case specs")
@@ -111,6 +128,8 @@ int campaign(const Args& args, Context& ctx) {
          validateCampaign},
         {"sensitivity", "the paper's Table 3 or 4: one run per varied value, table and tornado chart",
          sensitivityCampaign},
+        {"grid", "one case on several grids: observed order, Richardson extrapolation, GCI",
+         gridCampaign},
     };
     return dispatch(table, "collapse campaign", args, ctx);
 }

@@ -6,12 +6,9 @@
 #include "cli/Interrupt.hpp"
 #include "cli/Options.hpp"
 #include "core/CaseWriter.hpp"
-#include "core/Comparison.hpp"
 #include "core/Errors.hpp"
 #include "core/Gnuplot.hpp"
 #include "core/Report.hpp"
-#include "core/RunResults.hpp"
-#include "core/RunState.hpp"
 #include "core/Sensitivity.hpp"
 #include "core/Table.hpp"
 
@@ -43,12 +40,6 @@ double paperValue(const std::vector<PaperValue>& paper, const std::string& table
         if (v.source == table && v.variant == variant && v.quantity == quantity) return v.value / 100;
     }
     return kNaN;
-}
-
-double ourValue(const fs::path& run, const std::string& column, double t) {
-    if (readRunState(run).status != RunStatus::Done) return kNaN;
-    const auto s = readRunResults(run).series(column);
-    return t <= s.back().x + 1e-9 ? interpolate(s, std::min(t, s.back().x)) : kNaN;
 }
 
 std::string cm(double v) { return std::isnan(v) ? "-" : fmt::format("{:.2f}", 100 * v); }
@@ -126,8 +117,8 @@ int sensitivityCampaign(const Args& args, Context& ctx) {
     if (!parameters.empty()) skipped.clear();
     plan.insert(plan.begin(), Variant{"base", "base", {}});
     const bool loose = packing == "loose";
-    const double t = loose ? 0.66 : 9.0;
-    const std::string spec = loose ? "case2-loose.ini" : "case3-dense.ini";
+    const PackingCase packed = packingCase(packing);
+    const double t = packed.time;
     std::vector<fs::path> runs;
     for (const auto& v : plan) {  // every spec is checked before any run starts
         auto overrides = v.overrides;
@@ -135,18 +126,18 @@ int sensitivityCampaign(const Args& args, Context& ctx) {
         overrides.push_back(fmt::format("time.end={:g}", t));
         runs.push_back(fs::path(out) / "runs" / variantSlug(v.name));
         fs::create_directories(runs.back().parent_path());
-        writeCase(readCaseSpec(fs::path(common.cases) / spec, overrides), runs.back());
+        writeCase(readCaseSpec(fs::path(common.cases) / packed.spec, overrides), runs.back());
     }
     InterruptGuard guard;
     const RunSummary summary = runCases(runs, runOptions, ctx.out, InterruptGuard::requested());
     if (summary.interrupted > 0 || InterruptGuard::requested()) return static_cast<int>(ExitCode::Interrupted);
 
-    const std::string table = loose ? "table3" : "table4";
+    const std::string& table = packed.table;
     std::vector<Outcome> outcomes;
     for (std::size_t i = 0; i < plan.size(); ++i) {
         outcomes.push_back({plan[i].name, plan[i].parameter, paperValue(paper, table, plan[i].name, "H"),
                             paperValue(paper, table, plan[i].name, "L"),
-                            ourValue(runs[i], "H(c=0.5)", t), ourValue(runs[i], "L(c=0.5)", t)});
+                            finishedRunValue(runs[i], "H(c=0.5)", t), finishedRunValue(runs[i], "L(c=0.5)", t)});
     }
     const std::string name = "sensitivity-" + packing;
     std::string md = fmt::format("# Sensitivity, {} packing ({} of the paper), t = {:g} s, cells of {:g} m\n\n"

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The grid campaign end to end on three coarse grids of the loose case: the
+# table holds each run's own diagnostics at 0.66 s, the estimate and the
+# figure are written, and the same command again redoes nothing.
+# Usage: grid_campaign_test.sh <work dir>
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+out=$1/grid-campaign
+rm -rf "$out"
+args=(campaign grid --out "$out" --packing loose --cell-sizes 0.012 0.006 0.004
+      --set geometry.tank_height=0.108)
+collapse "${args[@]}" > "$out.log" 2>&1 || { tail -30 "$out.log"; exit 1; }
+for f in grid-loose.md grid-loose.html grid-loose.png grid-loose.csv; do
+    [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
+done
+# The 6 mm row against the run's diagnostics at 0.66 s (L of c = 0.5, in cm)
+diagnostics=$out/runs/cell_size_0.006/postProcessing/collapse/0/collapseDiagnostics.dat
+expected=$(awk '$1 == "0.66" { printf "%.3f", 100 * $3 }' "$diagnostics")
+row=$(grep '^| 6 | 900 |' "$out/grid-loose.md") || { cat "$out/grid-loose.md"; exit 1; }
+check "L(c=0.5) of the 6 mm row" "$(echo "$row" | awk -F'|' '{ gsub(/ /, "", $5); print $5 }')" near "$expected:0.0005"
+grep -Eq '^\| L \(c = 0.5\) \[cm\] \| (monotone|oscillatory|diverging|unchanged) \|' "$out/grid-loose.md" \
+    || { cat "$out/grid-loose.md"; exit 1; }
+cp "$out/grid-loose.md" "$out.first.md"
+collapse "${args[@]}" > "$out.again.log" 2>&1
+for h in 0.012 0.006 0.004; do
+    grep -q "cell_size_$h: done already" "$out.again.log" || { cat "$out.again.log"; exit 1; }
+done
+cmp -s "$out/grid-loose.md" "$out.first.md" || { diff "$out.first.md" "$out/grid-loose.md"; exit 1; }
+echo "grid campaign end to end and resumed: ok"
