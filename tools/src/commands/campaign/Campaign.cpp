@@ -115,6 +115,16 @@ double finishedRunValue(const fs::path& run, const std::string& column, double t
                                   : std::numeric_limits<double>::quiet_NaN();
 }
 
+void publishCampaignPage(const fs::path& out, const std::string& name, const std::string& md,
+                         const RunSummary& summary, std::size_t runs, Context& ctx) {
+    writeFileAtomically(out / (name + ".md"), md);
+    writeFileAtomically(out / (name + ".html"), markdownToHtml(md));
+    fmt::print(ctx.out, "{}\nwrote {}\n", md, (out / (name + ".md")).string());
+    if (summary.failed > 0) {
+        throw Failure(fmt::format("{} of {} runs failed (their rows show -)", summary.failed, runs));
+    }
+}
+
 void addCampaignOptions(po::options_description& desc, CampaignOptions& o) {
     desc.add_options()
         ("cases", po::value(&o.cases)->default_value(o.cases), "folder of the case specs")

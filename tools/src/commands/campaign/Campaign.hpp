@@ -38,6 +38,12 @@ struct PackingCase {
 // Throws InputError naming --packing and the valid packings.
 PackingCase packingCase(const std::string& packing);
 
+// Writes <out>/<name>.md and .html, prints the page, and throws Failure
+// when some of the `runs` runs failed (the page shows their rows as -).
+void publishCampaignPage(const std::filesystem::path& out, const std::string& name,
+                         const std::string& md, const RunSummary& summary, std::size_t runs,
+                         Context& ctx);
+
 // A column of a finished run's diagnostics at time t; NaN when the run is
 // not done or ended before t.
 double finishedRunValue(const std::filesystem::path& run, const std::string& column, double t);

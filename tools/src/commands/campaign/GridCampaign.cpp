@@ -10,7 +10,6 @@
 #include "core/Gnuplot.hpp"
 #include "core/GridConvergence.hpp"
 #include "core/PaperValues.hpp"
-#include "core/Report.hpp"
 #include "core/Sensitivity.hpp"
 #include "core/Table.hpp"
 
@@ -188,12 +187,7 @@ int gridCampaign(const Args& args, Context& ctx) {
           "(r^p - 1).\n" +
           fmt::format("\n![H and L against the cell size]({}.png)\n", name);
     gridFigure(runs, extrapolated, out, name);
-    writeFileAtomically(fs::path(out) / (name + ".md"), md);
-    writeFileAtomically(fs::path(out) / (name + ".html"), markdownToHtml(md));
-    fmt::print(ctx.out, "{}\nwrote {}\n", md, (fs::path(out) / (name + ".md")).string());
-    if (summary.failed > 0) {
-        throw Failure(fmt::format("{} of {} runs failed (their rows show -)", summary.failed, runs.size()));
-    }
+    publishCampaignPage(out, name, md, summary, runs.size(), ctx);
     return 0;
 }
 

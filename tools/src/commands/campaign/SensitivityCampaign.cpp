@@ -8,7 +8,6 @@
 #include "core/CaseWriter.hpp"
 #include "core/Errors.hpp"
 #include "core/Gnuplot.hpp"
-#include "core/Report.hpp"
 #include "core/Sensitivity.hpp"
 #include "core/Table.hpp"
 
@@ -147,12 +146,7 @@ int sensitivityCampaign(const Args& args, Context& ctx) {
     if (!skipped.empty()) md += "\nNot run:\n\n- " + fmt::format("{}", fmt::join(skipped, "\n- ")) + "\n";
     md += fmt::format("\n![L over each parameter's range]({}.png)\n", name);
     tornado(outcomes, out, name);
-    writeFileAtomically(fs::path(out) / (name + ".md"), md);
-    writeFileAtomically(fs::path(out) / (name + ".html"), markdownToHtml(md));
-    fmt::print(ctx.out, "{}\nwrote {}\n", md, (fs::path(out) / (name + ".md")).string());
-    if (summary.failed > 0) {
-        throw Failure(fmt::format("{} of {} runs failed (their rows show -)", summary.failed, runs.size()));
-    }
+    publishCampaignPage(out, name, md, summary, runs.size(), ctx);
     return 0;
 }
 
