@@ -132,6 +132,12 @@ TEST(Cli, GridCampaignRefusesAGridThatCutsTheColumnBeforeWritingAnything) {
                                 "0.002", "0.002", "0.001"});
     EXPECT_EQ(same.code, kInvalid);
     EXPECT_NE(same.err.find("--cell-sizes: every grid must be different"), std::string::npos) << same.err;
+    const auto packing = collapse({"campaign", "grid", "--out", out, "--packing", "medium", "--cell-sizes",
+                                   "0.002", "0.001"});
+    EXPECT_EQ(packing.code, kInvalid);
+    EXPECT_NE(packing.err.find("--packing 'medium': valid packings are loose, dense"), std::string::npos)
+        << packing.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST(Cli, HelpListsCommandsAndOptions) {
