@@ -34,6 +34,12 @@ double number(const std::string& text) {
 
 }  // namespace
 
+PackingCase packingCase(const std::string& packing) {
+    if (packing == "loose") return {"case2-loose.ini", "table3", 0.66};
+    if (packing == "dense") return {"case3-dense.ini", "table4", 9.0};
+    throw InputError(fmt::format("--packing '{}': valid packings are loose, dense", packing));
+}
+
 std::vector<PaperValue> loadPaperValues(const std::filesystem::path& csv) {
     std::ifstream is(csv);
     if (!is) throw InputError(fmt::format("cannot read {}", csv.string()));

@@ -19,6 +19,16 @@ struct PaperValue {
     std::string note;
 };
 
+// The paper's case of a packing and the time its Tables 3 and 4 report.
+struct PackingCase {
+    std::string spec;   // file in the cases folder
+    std::string table;  // "table3" or "table4", the PaperValue source
+    double time;        // [s]
+};
+
+// Throws InputError naming --packing and the valid packings.
+PackingCase packingCase(const std::string& packing);
+
 std::vector<PaperValue> loadPaperValues(const std::filesystem::path& csv);
 
 // The base-case value of `quantity` for a packing at a time, in SI units

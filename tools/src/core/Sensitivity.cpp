@@ -12,8 +12,7 @@ namespace gc {
 
 std::vector<Variant> sensitivityPlan(const std::vector<PaperValue>& paper, const std::string& packing,
                                      std::vector<std::string>& skipped) {
-    const std::string table = packing == "loose" ? "table3" : packing == "dense" ? "table4" : "";
-    if (table.empty()) throw InputError(fmt::format("--packing '{}': valid packings are loose, dense", packing));
+    const std::string table = packingCase(packing).table;
     std::vector<Variant> plan;
     std::set<std::string> seen;
     for (const auto& v : paper) {

@@ -102,17 +102,17 @@ int validateCampaign(const Args& args, Context& ctx) {
 
 }  // namespace
 
-PackingCase packingCase(const std::string& packing) {
-    if (packing == "loose") return {"case2-loose.ini", "table3", 0.66};
-    if (packing == "dense") return {"case3-dense.ini", "table4", 9.0};
-    throw InputError(fmt::format("--packing '{}': valid packings are loose, dense", packing));
-}
-
-double finishedRunValue(const fs::path& run, const std::string& column, double t) {
-    if (readRunState(run).status != RunStatus::Done) return std::numeric_limits<double>::quiet_NaN();
-    const auto s = readRunResults(run).series(column);
-    return t <= s.back().x + 1e-9 ? interpolate(s, std::min(t, s.back().x))
-                                  : std::numeric_limits<double>::quiet_NaN();
+std::vector<double> finishedRunValues(const fs::path& run, const std::vector<std::string>& columns,
+                                      double t) {
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    if (readRunState(run).status != RunStatus::Done) return std::vector<double>(columns.size(), kNaN);
+    const RunResults results = readRunResults(run);  // one read for every column
+    std::vector<double> values;
+    for (const auto& column : columns) {
+        const auto s = results.series(column);
+        values.push_back(t <= s.back().x + 1e-9 ? interpolate(s, std::min(t, s.back().x)) : kNaN);
+    }
+    return values;
 }
 
 void publishCampaignPage(const fs::path& out, const std::string& name, const std::string& md,

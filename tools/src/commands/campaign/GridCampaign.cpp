@@ -46,7 +46,6 @@ const std::vector<Quantity> kQuantities = {
 struct GridRun {
     double cellSize;
     int cells;
-    fs::path dir;
     std::vector<double> values;  // one per kQuantities entry, scaled; NaN when not done
 };
 
@@ -161,11 +160,9 @@ int gridCampaign(const Args& args, Context& ctx) {
         specs.push_back(readCaseSpec(specFile, o));
         requireWholeColumn(specs.back(), specFile.string());
     }
-    std::vector<GridRun> runs;
     std::vector<fs::path> dirs;
     for (const auto& spec : specs) {
         dirs.push_back(fs::path(out) / "runs" / variantSlug(fmt::format("cell_size={:g}", spec.cellSize)));
-        runs.push_back({spec.cellSize, spec.cellsX() * spec.cellsY(), dirs.back(), {}});
         fs::create_directories(dirs.back().parent_path());
         writeCase(spec, dirs.back());
     }
@@ -173,8 +170,13 @@ int gridCampaign(const Args& args, Context& ctx) {
     const RunSummary summary = runCases(dirs, runOptions, ctx.out, InterruptGuard::requested());
     if (summary.interrupted > 0 || InterruptGuard::requested()) return static_cast<int>(ExitCode::Interrupted);
 
-    for (auto& r : runs) {
-        for (const auto& q : kQuantities) r.values.push_back(q.scale * finishedRunValue(r.dir, q.column, packed.time));
+    std::vector<std::string> columns;
+    for (const auto& q : kQuantities) columns.push_back(q.column);
+    std::vector<GridRun> runs;
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        auto values = finishedRunValues(dirs[i], columns, packed.time);
+        for (std::size_t k = 0; k < values.size(); ++k) values[k] *= kQuantities[k].scale;
+        runs.push_back({specs[i].cellSize, specs[i].cellsX() * specs[i].cellsY(), std::move(values)});
     }
     const std::string name = "grid-" + packing;
     std::vector<double> extrapolated;

@@ -134,9 +134,9 @@ int sensitivityCampaign(const Args& args, Context& ctx) {
     const std::string& table = packed.table;
     std::vector<Outcome> outcomes;
     for (std::size_t i = 0; i < plan.size(); ++i) {
+        const auto ours = finishedRunValues(runs[i], {"H(c=0.5)", "L(c=0.5)"}, t);
         outcomes.push_back({plan[i].name, plan[i].parameter, paperValue(paper, table, plan[i].name, "H"),
-                            paperValue(paper, table, plan[i].name, "L"),
-                            finishedRunValue(runs[i], "H(c=0.5)", t), finishedRunValue(runs[i], "L(c=0.5)", t)});
+                            paperValue(paper, table, plan[i].name, "L"), ours[0], ours[1]});
     }
     const std::string name = "sensitivity-" + packing;
     std::string md = fmt::format("# Sensitivity, {} packing ({} of the paper), t = {:g} s, cells of {:g} m\n\n"
