@@ -29,8 +29,10 @@ row=$(grep -v '^#' postProcessing/collapse/0/collapseDiagnostics.dat | tail -1)
 #  c_max = 0.553
 #  pd = -rho_f g.x = 1010 * 9.81 * y: max at y = 9.5 cm, min and bed probes at y = 0.5 cm
 #  solid mass = 2500 * 0.553 * (0.06 * 0.05 * 0.01) kg
-expected="0 0.0459584087 0.0559584087 0.0531916817 0.0631916817 0.553 941.26950 49.54050 49.54050 49.54050 0.041475"
-names="time H0.5 L0.5 H0.1 L0.1 c_max pd_max pd_min pd_bed(0.02) pd_bed(0.25) solid_mass"
+#  solid beyond x = 4.5 cm: half of the 4-5 cm cell column and all of the
+#  5-6 cm one, 1.5 of the 6 filled columns = 0.25
+expected="0 0.0459584087 0.0559584087 0.0531916817 0.0631916817 0.553 941.26950 49.54050 49.54050 49.54050 0.041475 0.25"
+names="time H0.5 L0.5 H0.1 L0.1 c_max pd_max pd_min pd_bed(0.02) pd_bed(0.25) solid_mass solid_beyond(0.045)"
 echo "measured: $row"
 echo "expected: $expected"
 awk -v got="$row" -v want="$expected" -v names="$names" 'BEGIN {

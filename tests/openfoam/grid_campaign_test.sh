@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The grid campaign end to end on three coarse grids of the loose case: the
-# table holds each run's own diagnostics at 0.66 s, the estimate and the
-# figure are written, and the same command again redoes nothing.
+# table holds each run's own diagnostics at 0.66 s (a front and the share of
+# the grains shed beyond 6.5 cm), the estimate and the figure are written,
+# and the same command again redoes nothing.
 # Usage: grid_campaign_test.sh <work dir>
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -18,6 +19,10 @@ diagnostics=$out/runs/cell_size_0.006/postProcessing/collapse/0/collapseDiagnost
 expected=$(awk '$1 == "0.66" { printf "%.3f", 100 * $3 }' "$diagnostics")
 row=$(grep '^| 6 | 900 |' "$out/grid-loose.md") || { cat "$out/grid-loose.md"; exit 1; }
 check "L(c=0.5) of the 6 mm row" "$(echo "$row" | awk -F'|' '{ gsub(/ /, "", $5); print $5 }')" near "$expected:0.0005"
+# and its share of the grains shed beyond 6.5 cm, the diagnostics' last column
+grep -q 'solid_beyond(x=0.065)[[:space:]]*$' "$diagnostics" || { head -3 "$diagnostics"; exit 1; }
+shed=$(awk '$1 == "0.66" { printf "%.1f", 100 * $NF }' "$diagnostics")
+check "shed share of the 6 mm row" "$(echo "$row" | awk -F'|' '{ gsub(/ /, "", $9); print $9 }')" near "$shed:0.01"
 grep -Eq '^\| L \(c = 0.5\) \[cm\] \| (monotone|oscillatory|diverging|unchanged) \|' "$out/grid-loose.md" \
     || { cat "$out/grid-loose.md"; exit 1; }
 cp "$out/grid-loose.md" "$out.first.md"

@@ -41,6 +41,33 @@ void Foam::functionObjects::collapseDiagnostics::findProbeCells
 }
 
 
+void Foam::functionObjects::collapseDiagnostics::findBeyondShares()
+{
+    beyondShare_.setSize(mesh_.nCells());
+    forAll(beyondShare_, celli)
+    {
+        const boundBox box
+        (
+            mesh_.cells()[celli].points(mesh_.faces(), mesh_.points()),
+            false  // this cell only, no parallel reduction
+        );
+        const scalar width = box.max().x() - box.min().x();
+        beyondShare_[celli] =
+            min(max((box.max().x() - solidBeyond_)/width, scalar(0)), scalar(1));
+    }
+}
+
+
+Foam::scalar Foam::functionObjects::collapseDiagnostics::solidBeyondShare
+(
+    const volScalarField& c
+) const
+{
+    const scalarField solid(c.primitiveField()*mesh_.V());
+    return gSum(solid*beyondShare_)/max(gSum(solid), VSMALL);
+}
+
+
 Foam::tmp<Foam::volScalarField>
 Foam::functionObjects::collapseDiagnostics::dynamicPressure() const
 {
@@ -138,6 +165,10 @@ void Foam::functionObjects::collapseDiagnostics::writeFileHeader(Ostream& os)
         writeTabbed(os, "pd_bed(x=" + Foam::name(x) + ")");
     }
     writeTabbed(os, "solid_mass");
+    if (hasSolidBeyond_)
+    {
+        writeTabbed(os, "solid_beyond(x=" + Foam::name(solidBeyond_) + ")");
+    }
     os  << endl;
 }
 
@@ -153,6 +184,8 @@ Foam::functionObjects::collapseDiagnostics::collapseDiagnostics
 :
     fvMeshFunctionObject(name, runTime, dict),
     writeFile(mesh_, name, typeName, dict),
+    hasSolidBeyond_(false),
+    solidBeyond_(0),
     g_
     (
         uniformDimensionedVectorField
@@ -204,6 +237,11 @@ bool Foam::functionObjects::collapseDiagnostics::read(const dictionary& dict)
     levels_ = dict.lookupOrDefault<scalarList>("levels", scalarList({0.5, 0.1}));
     bedProbes_ = dict.lookupOrDefault<scalarList>("bedProbes", scalarList());
     findProbeCells(dict);
+    hasSolidBeyond_ = dict.readIfPresent("solidBeyond", solidBeyond_);
+    if (hasSolidBeyond_)
+    {
+        findBeyondShares();
+    }
     return true;
 }
 
@@ -225,6 +263,7 @@ bool Foam::functionObjects::collapseDiagnostics::write()
     const scalar pdMin = gMin(tpd().primitiveField());
     const scalarList probes = probeValues(tpd());
     const scalar mass = rhoS_*gSum(c.primitiveField()*mesh_.V());
+    const scalar beyond = hasSolidBeyond_ ? solidBeyondShare(c) : 0;
 
     if (Pstream::master())
     {
@@ -239,7 +278,12 @@ bool Foam::functionObjects::collapseDiagnostics::write()
         {
             os  << tab << v;
         }
-        os  << tab << mass << endl;
+        os  << tab << mass;
+        if (hasSolidBeyond_)
+        {
+            os  << tab << beyond;
+        }
+        os  << endl;
         writeProfiles(metrics);
     }
     return true;

@@ -10,7 +10,10 @@ Description
     definition of Tables 3 and 4 of Lee & Huang, c = 0.1 the visible front),
     the maximum concentration c_max (contractancy and dilatancy, Fig. 8),
     the extremes of the dynamic pore pressure p_d = p - rho_f g.x (Figs. 4,
-    12), p_d at bed probes, and the solid mass rho_s sum(c V). Parallel-safe:
+    12), p_d at bed probes, the solid mass rho_s sum(c V) and, if solidBeyond
+    is given, the share of the solid volume beyond that x (the grains that
+    have left the column; cells straddling it count by the part of their
+    width beyond it). Parallel-safe:
     cells are gathered to the master for the contours, the rest is reduced.
 
     The contour algorithm is gc::diagnostics::contourMetrics (plain C++,
@@ -35,6 +38,7 @@ Usage
             rhoS            2500;       // grain density [kg/m3]
             levels          (0.5 0.1);  // contours for H and L
             bedProbes       (0.02 0.05 0.1);  // x [m] of pressure probes on the bed
+            solidBeyond     0.065;      // optional: x [m] of the shed share
         }
     }
     \endverbatim
@@ -83,6 +87,13 @@ class collapseDiagnostics
         scalarList levels_;
         scalarList bedProbes_;
 
+        //- x beyond which the solid counts as shed (solidBeyond), if given
+        bool hasSolidBeyond_;
+        scalar solidBeyond_;
+
+        //- Share of each cell's width beyond solidBeyond_ (0 to 1)
+        scalarField beyondShare_;
+
         //- Gravity from constant/g, read once
         dimensionedVector g_;
 
@@ -112,6 +123,12 @@ class collapseDiagnostics
         (
             const std::vector<gc::diagnostics::ContourMetrics>& metrics
         );
+
+        //- Share of each cell's x-extent beyond solidBeyond_
+        void findBeyondShares();
+
+        //- Share of the solid volume beyond solidBeyond_
+        scalar solidBeyondShare(const volScalarField& c) const;
 
         //- p_d at the probes, from whichever processor holds each one
         scalarList probeValues(const volScalarField& pd) const;

@@ -93,6 +93,11 @@ std::vector<double> pileConcentration(const CaseSpec& s) {
     return c;
 }
 
+double shedBoundary(const CaseSpec& spec) { return spec.geometry.columnWidth + 0.005; }
+
+// The function object names it with OpenFOAM's %g-like Foam::name.
+std::string shedColumn(const CaseSpec& spec) { return fmt::format("solid_beyond(x={:g})", shedBoundary(spec)); }
+
 namespace {
 
 const char* kSpecRecord = "case-spec.ini";
@@ -122,10 +127,10 @@ std::string controlDict(const CaseSpec& s) {
         "        writeControl    adjustableRunTime;\n        writeInterval   {:.10g};\n"
         "        c               c;\n        p               p;\n        rhoF            {:.10g};\n"
         "        rhoS            {:.10g};\n        levels          (0.5 0.1);\n"
-        "        bedProbes       ({:.10g});\n    }}\n}}\n",
+        "        bedProbes       ({:.10g});\n        solidBeyond     {:.10g};\n    }}\n}}\n",
         t.end, std::min(1e-5, t.maxDeltaT), t.writeInterval, t.maxCo, t.maxCoDense, t.maxDeltaC,
         t.maxDeltaT, t.minDeltaT, functionObjectsLibrary(), t.diagnosticsInterval, s.material.rhoF,
-        s.material.rhoS, fmt::join(s.bedProbes, " "));
+        s.material.rhoS, fmt::join(s.bedProbes, " "), shedBoundary(s));
 }
 
 // The column is set by setFields on a zero c; a pile is written into 0/c

@@ -44,6 +44,14 @@ std::string foamField(const CaseSpec& spec, const char* cls, const char* name, c
 // 0 above the pile.
 std::vector<double> pileConcentration(const CaseSpec& spec);
 
+// Where the grains count as shed by the column (the diagnostics' solid_beyond):
+// half a centimetre past the initial face, since the dense column's dilatancy
+// moves its face by 1-3 mm without anything leaving it.
+double shedBoundary(const CaseSpec& spec);
+
+// Its column in collapseDiagnostics.dat, e.g. "solid_beyond(x=0.065)".
+std::string shedColumn(const CaseSpec& spec);
+
 // Relative path -> content, for every file of the case.
 std::map<std::string, std::string> caseFiles(const CaseSpec& spec);
 

@@ -109,6 +109,10 @@ std::vector<double> finishedRunValues(const fs::path& run, const std::vector<std
     const RunResults results = readRunResults(run);  // one read for every column
     std::vector<double> values;
     for (const auto& column : columns) {
+        if (std::find(results.columns.begin(), results.columns.end(), column) == results.columns.end()) {
+            values.push_back(kNaN);  // written by a solver before this column existed
+            continue;
+        }
         const auto s = results.series(column);
         values.push_back(t <= s.back().x + 1e-9 ? interpolate(s, std::min(t, s.back().x)) : kNaN);
     }

@@ -36,7 +36,7 @@ void publishCampaignPage(const std::filesystem::path& out, const std::string& na
                          Context& ctx);
 
 // Columns of a finished run's diagnostics at time t, read once; NaN when
-// the run is not done or ended before t.
+// the run is not done, ended before t, or predates the column.
 std::vector<double> finishedRunValues(const std::filesystem::path& run,
                                       const std::vector<std::string>& columns, double t);
 

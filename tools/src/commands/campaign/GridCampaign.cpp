@@ -28,52 +28,57 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct Quantity {
-    const char* column;  // in collapseDiagnostics.dat
-    const char* label;
+    std::string column;  // in collapseDiagnostics.dat
+    std::string label;
     double scale;        // to the unit shown
     const char* format;
 };
 
-// The columns every grid is compared on; H and L in cm, p_d in Pa.
-const std::vector<Quantity> kQuantities = {
-    {"H(c=0.5)", "H (c = 0.5) [cm]", 100, "{:.3f}"},
-    {"L(c=0.5)", "L (c = 0.5) [cm]", 100, "{:.3f}"},
-    {"L(c=0.1)", "L (c = 0.1) [cm]", 100, "{:.3f}"},
-    {"c_max", "c_max", 1, "{:.4f}"},
-    {"pd_min", "p_d min [Pa]", 1, "{:.4g}"},
-};
+// The columns every grid is compared on; H and L in cm, p_d in Pa, the
+// grains shed by the column in % of all (the first three are the figure's).
+std::vector<Quantity> gridQuantities(const CaseSpec& spec) {
+    return {
+        {"H(c=0.5)", "H (c = 0.5) [cm]", 100, "{:.3f}"},
+        {"L(c=0.5)", "L (c = 0.5) [cm]", 100, "{:.3f}"},
+        {"L(c=0.1)", "L (c = 0.1) [cm]", 100, "{:.3f}"},
+        {"c_max", "c_max", 1, "{:.4f}"},
+        {"pd_min", "p_d min [Pa]", 1, "{:.4g}"},
+        {shedColumn(spec), fmt::format("shed beyond {:g} cm [%]", 100 * shedBoundary(spec)), 100, "{:.1f}"},
+    };
+}
 
 struct GridRun {
     double cellSize;
     int cells;
-    std::vector<double> values;  // one per kQuantities entry, scaled; NaN when not done
+    std::vector<double> values;  // one per quantity, scaled; NaN when not done
 };
 
 std::string shown(const Quantity& q, double v) {
     return std::isnan(v) ? "-" : fmt::format(fmt::runtime(q.format), v);
 }
 
-std::string runsTable(const std::vector<GridRun>& runs) {
+std::string runsTable(const std::vector<Quantity>& quantities, const std::vector<GridRun>& runs) {
     std::string md = "| cell size [mm] | cells |";
     std::string rule = "|---|---|";
-    for (const auto& q : kQuantities) {
+    for (const auto& q : quantities) {
         md += fmt::format(" {} |", q.label);
         rule += "---|";
     }
     md += "\n" + rule + "\n";
     for (const auto& r : runs) {
         md += fmt::format("| {:g} | {} |", 1000 * r.cellSize, r.cells);
-        for (std::size_t k = 0; k < kQuantities.size(); ++k) md += " " + shown(kQuantities[k], r.values[k]) + " |";
+        for (std::size_t k = 0; k < quantities.size(); ++k) md += " " + shown(quantities[k], r.values[k]) + " |";
         md += "\n";
     }
     return md;
 }
 
 // One row per quantity: convergence, order, extrapolation, GCI of the finest grid.
-std::string estimatesTable(const std::vector<GridRun>& runs, std::vector<double>& extrapolated) {
+std::string estimatesTable(const std::vector<Quantity>& quantities, const std::vector<GridRun>& runs,
+                           std::vector<double>& extrapolated) {
     std::string md = "| quantity | convergence | observed order | extrapolated | GCI of the finest grid |\n"
                      "|---|---|---|---|---|\n";
-    for (std::size_t k = 0; k < kQuantities.size(); ++k) {
+    for (std::size_t k = 0; k < quantities.size(); ++k) {
         std::vector<double> h, phi;
         for (const auto& r : runs) {
             if (!std::isnan(r.values[k])) {
@@ -83,17 +88,17 @@ std::string estimatesTable(const std::vector<GridRun>& runs, std::vector<double>
         }
         extrapolated.push_back(kNaN);
         if (h.size() < 3) {
-            md += fmt::format("| {} | fewer than three finished grids | - | - | - |\n", kQuantities[k].label);
+            md += fmt::format("| {} | fewer than three grids with a value | - | - | - |\n", quantities[k].label);
             continue;
         }
         const GridEstimate e = gridEstimate(h, phi);
         if (e.convergence != Convergence::Monotone) {
-            md += fmt::format("| {} | {} | - | - | - |\n", kQuantities[k].label, toString(e.convergence));
+            md += fmt::format("| {} | {} | - | - | - |\n", quantities[k].label, toString(e.convergence));
             continue;
         }
         extrapolated.back() = e.extrapolated;
-        md += fmt::format("| {} | monotone | {:.2f} | {} | {:.1f} % |\n", kQuantities[k].label, e.order,
-                          shown(kQuantities[k], e.extrapolated), 100 * e.gciFine);
+        md += fmt::format("| {} | monotone | {:.2f} | {} | {:.1f} % |\n", quantities[k].label, e.order,
+                          shown(quantities[k], e.extrapolated), 100 * e.gciFine);
     }
     return md;
 }
@@ -170,19 +175,20 @@ int gridCampaign(const Args& args, Context& ctx) {
     const RunSummary summary = runCases(dirs, runOptions, ctx.out, InterruptGuard::requested());
     if (summary.interrupted > 0 || InterruptGuard::requested()) return static_cast<int>(ExitCode::Interrupted);
 
+    const std::vector<Quantity> quantities = gridQuantities(specs.front());
     std::vector<std::string> columns;
-    for (const auto& q : kQuantities) columns.push_back(q.column);
+    for (const auto& q : quantities) columns.push_back(q.column);
     std::vector<GridRun> runs;
     for (std::size_t i = 0; i < specs.size(); ++i) {
         auto values = finishedRunValues(dirs[i], columns, packed.time);
-        for (std::size_t k = 0; k < values.size(); ++k) values[k] *= kQuantities[k].scale;
+        for (std::size_t k = 0; k < values.size(); ++k) values[k] *= quantities[k].scale;
         runs.push_back({specs[i].cellSize, specs[i].cellsX() * specs[i].cellsY(), std::move(values)});
     }
     const std::string name = "grid-" + packing;
     std::vector<double> extrapolated;
     std::string md = fmt::format("# Grid convergence, {} packing ({}), t = {:g} s\n\n", packing,
                                  packed.spec, packed.time);
-    md += runsTable(runs) + "\n" + estimatesTable(runs, extrapolated) + "\n" +
+    md += runsTable(quantities, runs) + "\n" + estimatesTable(quantities, runs, extrapolated) + "\n" +
           paperLine(common.referenceData, packing, packed.time) +
           "\nThe estimate uses the three finest finished grids (Celik et al. 2008, J. Fluids Eng. "
           "130, 078001); GCI is 1.25 times the relative change to the finest grid over "
