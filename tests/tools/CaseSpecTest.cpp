@@ -149,6 +149,12 @@ TEST(CaseWriter, DictionariesCarryTheSpecValues) {
     EXPECT_NE(files.at("system/controlDict").find("maxDeltaC       0.0005;"), std::string::npos);
 }
 
+TEST(CaseWriter, ShedShareStartsHalfACentimetrePastTheColumn) {
+    const auto spec = gc::readCaseSpec(kCases / "case3-dense.ini", {"geometry.column_width=0.04"});
+    EXPECT_NE(gc::caseFiles(spec).at("system/controlDict").find("solidBeyond     0.045;"), std::string::npos);
+    EXPECT_EQ(gc::shedColumn(spec), "solid_beyond(x=0.045)");
+}
+
 TEST(CaseWriter, MixturePredictorSwitchesPredictorAndSimplecTogether) {
     const auto on = gc::caseFiles(gc::readCaseSpec(kCases / "case2-loose.ini", {}));
     EXPECT_NE(on.at("system/fvSolution").find("momentumPredictor   yes;"), std::string::npos);
