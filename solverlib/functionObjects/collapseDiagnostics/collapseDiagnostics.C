@@ -60,11 +60,11 @@ void Foam::functionObjects::collapseDiagnostics::findBeyondShares()
 
 Foam::scalar Foam::functionObjects::collapseDiagnostics::solidBeyondShare
 (
-    const volScalarField& c
+    const volScalarField& c,
+    const scalar solidVolume
 ) const
 {
-    const scalarField solid(c.primitiveField()*mesh_.V());
-    return gSum(solid*beyondShare_)/max(gSum(solid), VSMALL);
+    return gSum(c.primitiveField()*mesh_.V()*beyondShare_)/max(solidVolume, VSMALL);
 }
 
 
@@ -262,8 +262,9 @@ bool Foam::functionObjects::collapseDiagnostics::write()
     const scalar pdMax = gMax(tpd().primitiveField());
     const scalar pdMin = gMin(tpd().primitiveField());
     const scalarList probes = probeValues(tpd());
-    const scalar mass = rhoS_*gSum(c.primitiveField()*mesh_.V());
-    const scalar beyond = hasSolidBeyond_ ? solidBeyondShare(c) : 0;
+    const scalar solidVolume = gSum(c.primitiveField()*mesh_.V());
+    const scalar mass = rhoS_*solidVolume;
+    const scalar beyond = hasSolidBeyond_ ? solidBeyondShare(c, solidVolume) : 0;
 
     if (Pstream::master())
     {

@@ -127,8 +127,12 @@ class collapseDiagnostics
         //- Share of each cell's x-extent beyond solidBeyond_
         void findBeyondShares();
 
-        //- Share of the solid volume beyond solidBeyond_
-        scalar solidBeyondShare(const volScalarField& c) const;
+        //- Share of the solid volume beyond solidBeyond_, given the total
+        scalar solidBeyondShare
+        (
+            const volScalarField& c,
+            const scalar solidVolume
+        ) const;
 
         //- p_d at the probes, from whichever processor holds each one
         scalarList probeValues(const volScalarField& pd) const;
