@@ -13,8 +13,8 @@ endforeach()
 # componentSolve.C is the solver application's own: compiled in here too
 set(GC_SOLVER_SOURCE_DIR ${PROJECT_SOURCE_DIR}/solverlib/solver/granularTwoPhaseFoam)
 add_executable(openfoam_tests ParticleResponseTimeTest.cpp GranularPropertiesTest.cpp
-    GranularRheologyTest.cpp ComponentSolveTest.cpp OpenFOAMTestMain.cpp
-    ${GC_SOLVER_SOURCE_DIR}/componentSolve.C)
+    GranularRheologyTest.cpp ComponentSolveTest.cpp PackingCompressionTest.cpp OpenFOAMTestMain.cpp
+    ${GC_SOLVER_SOURCE_DIR}/componentSolve.C ${GC_SOLVER_SOURCE_DIR}/packingCompression.C)
 target_include_directories(openfoam_tests PRIVATE ${GC_SOLVER_SOURCE_DIR})
 target_link_libraries(openfoam_tests PRIVATE granularCollapseModels GTest::gtest)
 target_compile_definitions(openfoam_tests PRIVATE GC_TEST_CASES="${GC_TEST_CASES}")

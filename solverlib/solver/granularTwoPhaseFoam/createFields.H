@@ -53,6 +53,9 @@ autoPtr<particleResponseTime> responseTime
     )
 );
 
+// Optional compression of a packing's face (docs/numerics.md)
+const packingCompression compression(granularProperties, c0, mesh);
+
 // Residual concentration: keeps the solid momentum equation defined where
 // c -> 0 (docs/numerics.md)
 const dimensionedScalar cResidual

@@ -22,6 +22,10 @@
       + fvm::div(phisNonElastic, c)
       - fvm::laplacian(consolidationDiffusivity, c)
     );
+    if (compression.active())
+    {
+        cEqn += compression.div(c, Us);
+    }
     cEqn.solve();
 
     Info<< "Solid fraction: min " << gMin(c.primitiveField())

@@ -64,6 +64,10 @@ const std::vector<NumericKey>& numericKeys() {
         {"regularisation.nuMax", [](CaseSpec& s) -> double& { return s.regularisation.nuMax; }},
         {"regularisation.cGap", [](CaseSpec& s) -> double& { return s.regularisation.cGap; }},
         {"regularisation.cResidual", [](CaseSpec& s) -> double& { return s.regularisation.cResidual; }},
+        {"regularisation.packingCompression",
+         [](CaseSpec& s) -> double& { return s.regularisation.packingCompression; }},
+        {"regularisation.packingCompressionCells",
+         [](CaseSpec& s) -> double& { return s.regularisation.packingCompressionCells; }},
         {"turbulence.tau_c", [](CaseSpec& s) -> double& { return s.turbulence.tauC; }},
         {"turbulence.k", [](CaseSpec& s) -> double& { return s.turbulence.k0; }},
         {"turbulence.epsilon", [](CaseSpec& s) -> double& { return s.turbulence.epsilon0; }},
@@ -198,6 +202,12 @@ void validate(const CaseSpec& s, const std::string& where) {
     require(r.cGap > 0 && r.cGap < s.model.cc, where, "regularisation.cGap", r.cGap, "0 < cGap < c_c");
     require(r.cResidual > 0 && r.cResidual < 1e-2, where, "regularisation.cResidual", r.cResidual,
             "0 < cResidual < 0.01");
+    require(r.packingCompression >= 0, where, "regularisation.packingCompression",
+            r.packingCompression, ">= 0");
+    require(r.packingCompressionCells >= 1 &&
+                r.packingCompressionCells == std::floor(r.packingCompressionCells),
+            where, "regularisation.packingCompressionCells", r.packingCompressionCells,
+            "a whole number >= 1");
     const auto& tu = s.turbulence;
     require(tu.tauC > 0, where, "turbulence.tau_c", tu.tauC, "> 0");
     require(tu.k0 > 0, where, "turbulence.k", tu.k0, "> 0");

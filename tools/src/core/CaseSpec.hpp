@@ -50,6 +50,8 @@ struct CaseSpec {
         double nuMax = 10.0;
         double cGap = 1e-3;
         double cResidual = 1e-6;
+        double packingCompression = 0.0;     // C of the face-zone compression; 0: off
+        double packingCompressionCells = 4;  // its reach beyond a packed cell
     } regularisation;
     std::vector<double> bedProbes{0.02, 0.05, 0.075, 0.1, 0.15};
     struct Turbulence {

@@ -212,11 +212,12 @@ std::string granularProperties(const CaseSpec& s) {
         "particleResponseTime\n{{\n    type    {};\n"
         "    {}Coeffs {{ n {:.10g}; a_E {:.10g}; b_E {:.10g}; c_m {:.10g}; }}\n}}\n\n"
         "fluidTurbulence\n{{\n    type    {};\n    {}Coeffs {{ tauC {:.10g}; }}\n}}\n\n"
-        "DSmall      {:.10g};\nnuMax       {:.10g};\ncGap        {:.10g};\ncResidual   {:.10g};\n",
+        "DSmall      {:.10g};\nnuMax       {:.10g};\ncGap        {:.10g};\ncResidual   {:.10g};\n"
+        "packingCompression      {:.10g};\npackingCompressionCells {:.10g};\n",
         s.material.rhoF, s.material.nuF, s.material.rhoS, s.material.d, m.a, m.b, m.I0, m.eta1,
         m.eta2, m.c0, m.cc, m.crcp, m.K, m.chi, m.Ce3, m.sigmaC, type, type, m.tauP.n, m.tauP.aE,
         m.tauP.bE, m.tauP.cm, s.turbulence.model, s.turbulence.model, s.turbulence.tauC,
-        r.DSmall, r.nuMax, r.cGap, r.cResidual);
+        r.DSmall, r.nuMax, r.cGap, r.cResidual, r.packingCompression, r.packingCompressionCells);
 }
 
 // Launder-Sharma: k = epsilon tilde = 0 on no-slip walls (small values, as
