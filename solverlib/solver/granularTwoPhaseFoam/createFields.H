@@ -53,7 +53,8 @@ autoPtr<particleResponseTime> responseTime
     )
 );
 
-// Optional compression of a packing's face (docs/numerics.md)
+// Optional compression of a packing's face zone, numerical (docs/numerics.md,
+// "Compressing the face zone")
 const packingCompression compression(granularProperties, c0, mesh);
 
 // Residual concentration: keeps the solid momentum equation defined where

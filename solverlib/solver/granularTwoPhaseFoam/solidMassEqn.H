@@ -7,7 +7,9 @@
 // diffusion. This is the advection-diffusion form of Sect. 3; it lifts the
 // elastic-wave time-step limit. The advection is vanLeer01 (fvSchemes):
 // far less diffusive than upwind, which kept an M-matrix (c >= 0 exactly);
-// vanLeer01 lets c dip to -1e-30 in loose runs (docs/numerics.md).
+// vanLeer01 lets c dip to -1e-30 in loose runs (docs/numerics.md). The
+// optional face-zone compression (packingCompression.H; off by default) is
+// implicit and upwind too.
 {
     const surfaceScalarField consolidationDiffusivity
     (
