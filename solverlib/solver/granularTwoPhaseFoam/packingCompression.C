@@ -17,8 +17,8 @@ Foam::packingCompression::packingCompression
 )
 :
     coefficient_(dict.lookupOrDefault<scalar>("packingCompression", 0)),
-    reach_(dict.lookupOrDefault<label>("packingCompressionCells", 4)),
     c0_(c0),
+    reach_(dict.lookupOrDefault<label>("packingCompressionCells", 4)),
     deltaN_("deltaN", dimless/dimLength, 1e-8/cbrt(average(mesh.V()).value()))
 {
     if (coefficient_ < 0)
