@@ -161,6 +161,11 @@ void require(bool ok, const std::string& where, const std::string& key, double v
     }
 }
 
+// A count given as a number: outer correctors, cells of reach
+void requireCount(double value, const std::string& where, const std::string& key) {
+    require(value >= 1 && value == std::floor(value), where, key, value, "a whole number >= 1");
+}
+
 void validate(const CaseSpec& s, const std::string& where) {
     try {
         closures::validate(s.material);
@@ -192,8 +197,7 @@ void validate(const CaseSpec& s, const std::string& where) {
             "0 < max_delta_c <= 1");
     require(t.maxDeltaT > t.minDeltaT && t.minDeltaT > 0, where, "time.max_delta_t", t.maxDeltaT,
             "> min_delta_t > 0");
-    require(t.outerCorrectors >= 1 && t.outerCorrectors == std::floor(t.outerCorrectors), where,
-            "time.outer_correctors", t.outerCorrectors, "a whole number >= 1");
+    requireCount(t.outerCorrectors, where, "time.outer_correctors");
     require(t.mixturePredictor == 0 || t.mixturePredictor == 1, where, "time.mixture_predictor",
             t.mixturePredictor, "0 or 1");
     const auto& r = s.regularisation;
@@ -204,10 +208,7 @@ void validate(const CaseSpec& s, const std::string& where) {
             "0 < cResidual < 0.01");
     require(r.packingCompression >= 0, where, "regularisation.packingCompression",
             r.packingCompression, ">= 0");
-    require(r.packingCompressionCells >= 1 &&
-                r.packingCompressionCells == std::floor(r.packingCompressionCells),
-            where, "regularisation.packingCompressionCells", r.packingCompressionCells,
-            "a whole number >= 1");
+    requireCount(r.packingCompressionCells, where, "regularisation.packingCompressionCells");
     const auto& tu = s.turbulence;
     require(tu.tauC > 0, where, "turbulence.tau_c", tu.tauC, "> 0");
     require(tu.k0 > 0, where, "turbulence.k", tu.k0, "> 0");
