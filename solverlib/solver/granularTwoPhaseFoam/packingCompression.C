@@ -56,9 +56,8 @@ Foam::packingCompression::nearPacking(const volScalarField& c) const
         const volScalarField previous(near);
         forAll(own, facei)
         {
-            const scalar faceMax = max(previous[own[facei]], previous[nbr[facei]]);
-            near[own[facei]] = max(near[own[facei]], faceMax);
-            near[nbr[facei]] = max(near[nbr[facei]], faceMax);
+            near[own[facei]] = max(near[own[facei]], previous[nbr[facei]]);
+            near[nbr[facei]] = max(near[nbr[facei]], previous[own[facei]]);
         }
 
         // Packed cells on the other side of a processor boundary
