@@ -6,7 +6,8 @@
 #  2. a campaign killed with kill -9 mid-run resumes from the last written
 #     time and finishes, with the same H and L as an uninterrupted run;
 #  3. SIGINT stops it cleanly: exit status 130, the run back to pending;
-#  4. --ranks 2 decomposes and runs on 2 MPI ranks, with the serial H and L.
+#  4. --ranks 2 decomposes and runs on 2 MPI ranks, with the serial H and L,
+#     and reconstructs the written times.
 # Usage: run_engine_test.sh <case2-loose spec> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -69,6 +70,9 @@ grep -q "^status=pending" "$work/interrupted/run-state" || { cat "$work/interrup
 generate_case "$1" "$work/ranks2" "${short[@]}"
 collapse run "$work/ranks2" --ranks 2 > "$work/ranks2.out" 2>&1 || { tail -30 "$work/ranks2/log.solver"; exit 1; }
 [ -d "$work/ranks2/processor1" ] || { echo "not decomposed"; exit 1; }
+for t in 0.1 0.2; do
+    [ -f "$work/ranks2/$t/c" ] || { echo "time $t not reconstructed:"; ls "$work/ranks2"; exit 1; }
+done
 for column in 'H(c=0.5)' 'L(c=0.5)'; do
     check "2 ranks $column [m]" "$(diagnostics_column "$work/ranks2" "$column")" \
         near "$(diagnostics_column "$work/a" "$column"):0.01"

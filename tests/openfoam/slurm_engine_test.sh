@@ -9,7 +9,8 @@
 #  3. a task stopped by scancel is failed ("stopped by SLURM"); with
 #     --retry-failed it resumes from its last written time, and H and L
 #     equal an uninterrupted run's;
-#  4. --ranks 2: srun runs the decomposed case, with the serial H and L.
+#  4. --ranks 2: srun runs the decomposed case, with the serial H and L,
+#     and the written times are reconstructed.
 # Usage: slurm_engine_test.sh <case2-loose spec> <work dir>
 set -euo pipefail
 here=$(dirname "$0")
@@ -84,6 +85,9 @@ generate_case "$1" "$work/ranks2" "${short[@]}"
 collapse run "$work/ranks2" "${slurm[@]}" --ranks 2 > "$work/ranks2.out" 2>&1 \
     || { cat "$work/ranks2.out"; tail -30 "$work/ranks2/log.solver"; exit 1; }
 [ -d "$work/ranks2/processor1" ] || { echo "not decomposed"; exit 1; }
+for t in 0.1 0.2; do
+    [ -f "$work/ranks2/$t/c" ] || { echo "time $t not reconstructed:"; ls "$work/ranks2"; exit 1; }
+done
 grep -q "^nProcs : 2" "$work/ranks2/log.solver" || { echo "not run on 2 ranks"; exit 1; }
 for column in 'H(c=0.5)' 'L(c=0.5)'; do
     check "2 ranks $column [m]" "$(diagnostics_column "$work/ranks2" "$column")" \

@@ -52,6 +52,7 @@ TEST(Slurm, BatchScriptIsOneArrayTaskPerCase) {
     EXPECT_FALSE(contains(script, "--partition"));
     EXPECT_FALSE(contains(script, "srun"));
     EXPECT_FALSE(contains(script, "decomposePar"));
+    EXPECT_FALSE(contains(script, "reconstructPar"));
 }
 
 TEST(Slurm, BatchScriptCarriesTheClusterSettings) {
@@ -70,6 +71,7 @@ TEST(Slurm, BatchScriptCarriesTheClusterSettings) {
     EXPECT_TRUE(contains(script, "#SBATCH --time=04:00:00\n"));
     EXPECT_TRUE(contains(script, "if [ ! -d processor3 ]; then step decomposePar -force; fi\n"));
     EXPECT_TRUE(contains(script, "step srun '/opt/gc/bin/granularTwoPhaseFoam' -parallel\n"));
+    EXPECT_TRUE(contains(script, "-parallel\nstep reconstructPar -newTimes\nfinish 0\n"));
     // The set-up comes before anything that needs OpenFOAM.
     EXPECT_LT(script.find("module load openfoam/v1912"), script.find("blockMesh"));
 }

@@ -80,6 +80,8 @@ void writeDecomposeParDict(const fs::path& caseDir, int ranks) {
                                     ranks));
 }
 
+std::vector<std::string> reconstructCommand() { return {"reconstructPar", "-newTimes"}; }
+
 std::optional<std::string> settledBefore(const fs::path& caseDir, const RunState& state,
                                          bool retryFailed, RunSummary& summary) {
     const std::string name = caseDir.filename().string();

@@ -64,6 +64,10 @@ inline const char* const kSolverLog = "log.solver";
 // x (the packaged scotch and metis are dummies, docs/openfoam-on-debian.md).
 void writeDecomposeParDict(const std::filesystem::path& caseDir, int ranks);
 
+// The command run in a case after a multi-rank run has finished: it
+// reconstructs the written times that are not reconstructed yet.
+std::vector<std::string> reconstructCommand();
+
 // What every engine does first with a case that ended before: a done run is
 // counted as done, a failed one as failed unless it is to be retried. The
 // line to print when the run is settled so; nullopt when it still has to run.

@@ -88,6 +88,16 @@ private:
         return true;
     }
 
+    // The fields of a multi-rank run, gathered into the case's time
+    // directories for ParaView and post-processing; the processor
+    // directories stay, for a resume.
+    bool reconstruct(const fs::path& c, const RunState& state) {
+        if (options_.ranks <= 1) return true;
+        if (runProcess(reconstructCommand(), c, c / kSolverLog).exitCode == 0) return true;
+        fail(c, state, "reconstructPar failed");
+        return false;
+    }
+
     void runOne(const fs::path& c) {
         RunState state = readRunState(c);
         const std::string name = c.filename().string();
@@ -144,6 +154,7 @@ private:
             std::lock_guard<std::mutex> lock(mutex_);
             ++summary_.interrupted;
         } else if (exitCode == 0) {
+            if (!reconstruct(c, state)) return;
             state.status = RunStatus::Done;
             state.message.clear();
             writeRunState(c, state);

@@ -1,10 +1,12 @@
 #include "core/Slurm.hpp"
 
+#include "core/Engine.hpp"
 #include "core/Errors.hpp"
 #include "core/IniFile.hpp"
 #include "core/Table.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cctype>
@@ -59,6 +61,7 @@ fi
         body += fmt::format("if [ ! -d processor{} ]; then step decomposePar -force; fi\n",
                             plan.ranks - 1);
         body += fmt::format("step srun {} -parallel\n", solver);
+        body += fmt::format("step {}\n", fmt::join(reconstructCommand(), " "));
     } else {
         body += fmt::format("step {}\n", solver);
     }
