@@ -68,6 +68,14 @@ private:
         say(report);
     }
 
+    // One OpenFOAM utility in the case, its output in the solver's log; a
+    // failure fails the run, named after the utility.
+    bool runStep(const fs::path& c, const std::vector<std::string>& command, const RunState& state) {
+        if (runProcess(command, c, c / kSolverLog).exitCode == 0) return true;
+        fail(c, state, command.front() + " failed");
+        return false;
+    }
+
     // blockMesh and setFields once; decomposePar once per rank count.
     bool mesh(const fs::path& c) {
         std::vector<std::vector<std::string>> steps;
@@ -80,10 +88,7 @@ private:
             steps.push_back({"decomposePar", "-force"});
         }
         for (const auto& step : steps) {
-            if (runProcess(step, c, c / kSolverLog).exitCode != 0) {
-                fail(c, readRunState(c), step.front() + " failed");
-                return false;
-            }
+            if (!runStep(c, step, readRunState(c))) return false;
         }
         return true;
     }
@@ -92,10 +97,7 @@ private:
     // directories for ParaView and post-processing; the processor
     // directories stay, for a resume.
     bool reconstruct(const fs::path& c, const RunState& state) {
-        if (options_.ranks <= 1) return true;
-        if (runProcess(reconstructCommand(), c, c / kSolverLog).exitCode == 0) return true;
-        fail(c, state, "reconstructPar failed");
-        return false;
+        return options_.ranks <= 1 || runStep(c, reconstructCommand(), state);
     }
 
     void runOne(const fs::path& c) {
