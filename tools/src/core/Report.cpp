@@ -14,6 +14,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Curves of time series cross the whole plot (the dense front rises through
+// any corner), so their legend goes under it, where it hides no data.
+const std::string kKeyBelow = "set key below nobox noopaque Left reverse noenhanced\n";
+
 struct Figure {
     std::string file;     // PNG name
     std::string caption;
@@ -55,7 +59,7 @@ Figure timeSeriesFigure(const fs::path& dir, const std::string& prefix, const Ru
     }
     renderGnuplot(dir, base,
                   gnuplotPreamble(base + ".png", prefix + ": " + what) +
-                      fmt::format("set xlabel 't [s]'\nset ylabel '{}'\nset key noenhanced\n", ylabel) +
+                      fmt::format("set xlabel 't [s]'\nset ylabel '{}'\n{}", ylabel, kKeyBelow) +
                       plot + "\n");
     return {base + ".png", fmt::format("{} against time", what)};
 }
@@ -79,7 +83,7 @@ Figure frontFigure(const fs::path& dir, const std::string& prefix, const RunResu
     }
     renderGnuplot(dir, base,
                   gnuplotPreamble(base + ".png", prefix + ": runout") +
-                      "set xlabel 't [s]'\nset ylabel 'front position [cm]'\nset key bottom right box opaque\n" +
+                      "set xlabel 't [s]'\nset ylabel 'front position [cm]'\n" + kKeyBelow +
                       plot + "\n");
     return {base + ".png", "front positions against time: the run's contours and the experiment"};
 }
@@ -120,8 +124,8 @@ std::vector<Figure> runFigures(const fs::path& dir, const ReportedRun& run,
                                const std::vector<MeasuredSeries>& experiments) {
     std::vector<Figure> f = profileFigures(dir, run.name, run.results, experiments, run.packing);
     f.push_back(frontFigure(dir, run.name, run.results, experiments, run.packing));
-    f.push_back(timeSeriesFigure(dir, run.name, run.results, {"c_max"}, 1, "c_max [-]", "c_max",
-                                 "c_max"));
+    f.push_back(timeSeriesFigure(dir, run.name, run.results, {"c_max"}, 1, "c_{max} [-]",
+                                 "maximum concentration", "c_max"));
     f.push_back(timeSeriesFigure(dir, run.name, run.results, {"pd_max", "pd_min"}, 1,
                                  "p_f^d [Pa]", "pore pressure extremes", "pd_extremes"));
     for (const auto& column : run.results.columns) {
