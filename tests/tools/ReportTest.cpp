@@ -40,3 +40,28 @@ TEST(Report, MarkdownHtmlAndFiguresFromTheRun) {
         EXPECT_EQ(std::string(magic + 1, 3), "PNG") << png;
     }
 }
+
+TEST(Report, DenseRunsPlotTheirDilationOnALogTimeAxis) {
+    if (!gc::programAvailable("gnuplot")) GTEST_SKIP() << "gnuplot not installed";
+    const std::string experiments = GC_REFERENCE_DATA_DIR;
+    if (!fs::is_directory(experiments)) GTEST_SKIP() << "no reference data at " << experiments;
+    const fs::path run = gc::test::syntheticRun("report-dense");
+    for (const std::string packing : {"dense", "loose"}) {
+        const fs::path out = fs::path(::testing::TempDir()) / ("gc-report-" + packing);
+        fs::remove_all(out);
+        std::ostringstream o, e;
+        gc::cli::Context ctx{o, e};
+        ASSERT_EQ(gc::cli::run({"report", run.string(), "--packing", packing, "--experiments",
+                                experiments, "--out", out.string()},
+                               ctx),
+                  0)
+            << e.str();
+        const bool logTime = packing == "dense";
+        for (const char* slug : {"c_max", "pd_extremes"}) {
+            const std::string script = gc::readTextFile(out / ("gc-run-report-dense_" + std::string(slug) + ".gp"));
+            EXPECT_EQ(script.find("set logscale x") != std::string::npos, logTime) << packing << " " << slug;
+        }
+        const std::string bed = gc::readTextFile(out / "gc-run-report-dense_pd_bed_2cm.gp");
+        EXPECT_EQ(bed.find("set logscale x"), std::string::npos) << packing;
+    }
+}

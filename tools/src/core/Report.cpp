@@ -42,26 +42,30 @@ Table pointsTable(const std::vector<Point>& points, double scale) {
     return t;
 }
 
+// One time-series figure of a run: which columns, how labelled.
+struct SeriesPlot {
+    std::vector<std::string> columns;
+    std::string ylabel;     // gnuplot enhanced text
+    std::string what;       // title and caption
+    std::string slug;       // file name suffix
+    bool logTime = false;   // for what changes over decades of time
+};
+
 Figure timeSeriesFigure(const fs::path& dir, const std::string& prefix, const RunResults& r,
-                        const std::vector<std::string>& columns, double scale,
-                        const std::string& ylabel, const std::string& what,
-                        const std::string& slug) {
-    const std::string base = prefix + "_" + slug;
-    Table t = seriesTable(r, columns);
-    for (auto& row : t.rows) {
-        for (std::size_t i = 1; i < row.size(); ++i) row[i] *= scale;
-    }
-    writeCsvFile(t, dir / (base + ".csv"));
+                        const SeriesPlot& p) {
+    const std::string base = prefix + "_" + p.slug;
+    writeCsvFile(seriesTable(r, p.columns), dir / (base + ".csv"));
     std::string plot = "plot ";
-    for (std::size_t i = 0; i < columns.size(); ++i) {
+    for (std::size_t i = 0; i < p.columns.size(); ++i) {
         plot += fmt::format("{}'{}.csv' every ::1 using 1:{} with lines lw 2 title '{}'",
-                            i ? ", \\\n     " : "", base, i + 2, columns[i]);
+                            i ? ", \\\n     " : "", base, i + 2, p.columns[i]);
     }
     renderGnuplot(dir, base,
-                  gnuplotPreamble(base + ".png", prefix + ": " + what) +
-                      fmt::format("set xlabel 't [s]'\nset ylabel '{}'\n{}", ylabel, kKeyBelow) +
+                  gnuplotPreamble(base + ".png", prefix + ": " + p.what) +
+                      (p.logTime ? "set logscale x\nset autoscale xfix\n" : "") +
+                      fmt::format("set xlabel 't [s]'\nset ylabel '{}'\n{}", p.ylabel, kKeyBelow) +
                       plot + "\n");
-    return {base + ".png", fmt::format("{} against time", what)};
+    return {base + ".png", fmt::format("{} against time", p.what)};
 }
 
 Figure frontFigure(const fs::path& dir, const std::string& prefix, const RunResults& r,
@@ -124,14 +128,19 @@ std::vector<Figure> runFigures(const fs::path& dir, const ReportedRun& run,
                                const std::vector<MeasuredSeries>& experiments) {
     std::vector<Figure> f = profileFigures(dir, run.name, run.results, experiments, run.packing);
     f.push_back(frontFigure(dir, run.name, run.results, experiments, run.packing));
-    f.push_back(timeSeriesFigure(dir, run.name, run.results, {"c_max"}, 1, "c_{max} [-]",
-                                 "maximum concentration", "c_max"));
-    f.push_back(timeSeriesFigure(dir, run.name, run.results, {"pd_max", "pd_min"}, 1,
-                                 "p_f^d [Pa]", "pore pressure extremes", "pd_extremes"));
+    // The dense column dilates within its first second and relaxes over
+    // the next ten (Fig. 8b, Fig. 12b): a log time axis shows both.
+    const bool dense = run.packing == "dense";
+    f.push_back(timeSeriesFigure(dir, run.name, run.results,
+                                 {{"c_max"}, "c_{max} [-]", "maximum concentration", "c_max", dense}));
+    f.push_back(timeSeriesFigure(dir, run.name, run.results,
+                                 {{"pd_max", "pd_min"}, "p_f^d [Pa]", "pore pressure extremes",
+                                  "pd_extremes", dense}));
     for (const auto& column : run.results.columns) {
         if (column.rfind("pd_bed(x=0.02", 0) == 0) {
-            f.push_back(timeSeriesFigure(dir, run.name, run.results, {column}, 1, "p_f^d [Pa]",
-                                         "bed pore pressure at x = 2 cm", "pd_bed_2cm"));
+            f.push_back(timeSeriesFigure(dir, run.name, run.results,
+                                         {{column}, "p_f^d [Pa]", "bed pore pressure at x = 2 cm",
+                                          "pd_bed_2cm"}));
         }
     }
     return f;
