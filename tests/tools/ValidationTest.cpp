@@ -81,6 +81,26 @@ TEST(Validation, PaperChecksAndNormsOnKnownNumbers) {
     }
 }
 
+TEST(Validation, DenseRunsAreCheckedForDilatancyHeightAndRunout) {
+    const fs::path run = syntheticRun("dense-checks");
+    std::ofstream(run / "postProcessing/collapse/0/collapseDiagnostics.dat")
+        << kHeader << "0.01\t0.042\t0.06\t0.043\t0.062\t0.58\t10\t-9000\t-100\t1\n"
+        << "0.5\t0.042\t0.061\t0.043\t0.065\t0.5678\t10\t-8000\t-90\t1\n"
+        << "9\t0.0399\t0.12\t0.042\t0.15\t0.556\t10\t-100\t-1\t1\n";
+    const auto paper = gc::loadPaperValues(kReference / "lee-huang-paper.csv");
+    const auto checks = gc::buildChecks(gc::readRunResults(run), {}, paper, "dense");
+    std::map<std::string, gc::Check> byName;
+    for (const auto& c : checks) byName.emplace(c.name, c);
+    const auto& cmax = byName.at("paper_cmax@0.5");  // Sect. 4.3: 0.58 -> 0.565 within 0.5 s
+    EXPECT_NEAR(cmax.error, (0.5678 - 0.565) / 0.565, 1e-12);
+    EXPECT_EQ(gc::formatValue(cmax, cmax.value), "0.5678");
+    const auto& H = byName.at("paper_H@9");  // Sect. 4.6: H stays at H_i = 4.2 cm
+    EXPECT_NEAR(H.error, (0.042 - 0.0399) / 0.042, 1e-12);
+    EXPECT_EQ(gc::formatValue(H, H.reference), "4.20 cm");
+    EXPECT_NEAR(byName.at("paper_L@9").error, (0.135 - 0.12) / 0.135, 1e-12);  // Table 4
+    EXPECT_EQ(byName.count("paper_L01@1.32"), 0u);  // a loose check
+}
+
 TEST(Validation, CommandExitsNonZeroWhenAToleranceFails) {
     const fs::path run = syntheticRun("cli");
     const std::string experiments = GC_REFERENCE_DATA_DIR;

@@ -19,18 +19,41 @@ bool covers(const std::vector<Point>& s, double t) {
     return !s.empty() && t >= s.front().x - 1e-9 && t <= s.back().x + 1e-9;
 }
 
-// The paper's base value of one quantity against the run's column at time t.
+// One of the paper's base values against one column of the run.
+struct PaperCheck {
+    const char* quantity;  // as in reference-data/lee-huang-paper.csv
+    const char* column;    // of collapseDiagnostics.dat
+    double time;           // [s]
+    const char* name;      // the check's name before "@time"
+    bool length;
+};
+
+const std::vector<PaperCheck>& paperChecks(const std::string& packing) {
+    static const std::vector<PaperCheck> loose{
+        {"H", "H(c=0.5)", 0.66, "paper_H", true},         // Table 3
+        {"L", "L(c=0.5)", 0.66, "paper_L", true},         // Table 3
+        {"L", "L(c=0.5)", 1.32, "paper_L", true},         // Sect. 4.2
+        {"L_c0.1", "L(c=0.1)", 1.32, "paper_L01", true},  // Sect. 4.2
+    };
+    static const std::vector<PaperCheck> dense{
+        {"c_max", "c_max", 0.5, "paper_cmax", false},  // Sect. 4.3, Fig. 8b: the dilatancy
+        {"H", "H(c=0.5)", 9.0, "paper_H", true},       // Sect. 4.6: H stays at H_i
+        {"L", "L(c=0.5)", 9.0, "paper_L", true},       // Table 4
+    };
+    return packing == "loose" ? loose : dense;
+}
+
 void addPaperCheck(std::vector<Check>& checks, const RunResults& run,
                    const std::vector<PaperValue>& paper, const std::string& packing,
-                   const std::string& quantity, const std::string& column, double t,
-                   const std::string& name) {
-    const auto reference = paperBaseValue(paper, packing, quantity, t);
-    const auto series = run.series(column);
-    if (!reference || !covers(series, t)) return;
-    const double value = interpolate(series, std::min(t, series.back().x));
-    checks.push_back({fmt::format("{}@{:g}", name, t),
-                      fmt::format("{} at t = {:g} s, paper's base case", column, t), value,
-                      *reference, std::abs(value - *reference) / *reference, "relative", {}});
+                   const PaperCheck& p) {
+    const auto reference = paperBaseValue(paper, packing, p.quantity, p.time);
+    const auto series = run.series(p.column);
+    if (!reference || !covers(series, p.time)) return;
+    const double value = interpolate(series, std::min(p.time, series.back().x));
+    checks.push_back({fmt::format("{}@{:g}", p.name, p.time),
+                      fmt::format("{} at t = {:g} s, paper's base case", p.column, p.time), value,
+                      *reference, std::abs(value - *reference) / *reference, "relative", p.length,
+                      {}});
 }
 
 void addExperimentChecks(std::vector<Check>& checks, const RunResults& run,
@@ -42,12 +65,12 @@ void addExperimentChecks(std::vector<Check>& checks, const RunResults& run,
             if (norms.samples == 0) continue;
             checks.push_back({"front_rms",
                               fmt::format("L(c=0.1) against the visible front ({} times)", norms.samples),
-                              kNaN, kNaN, norms.rms, "rms [m]", {}});
+                              kNaN, kNaN, norms.rms, "rms [m]", true, {}});
         } else if (const auto* profile = run.profileNear("0.5", m.time, 0.006)) {
             const auto norms = compareProfile(m.points, *profile);
             checks.push_back({fmt::format("profile_rms@{:g}", m.time),
                               fmt::format("h(x) of c = 0.5 against the free surface at {:g} s", m.time),
-                              kNaN, kNaN, norms.rms, "rms [m]", {}});
+                              kNaN, kNaN, norms.rms, "rms [m]", true, {}});
         }
     }
 }
@@ -56,7 +79,7 @@ void addMassCheck(std::vector<Check>& checks, const RunResults& run) {
     const auto mass = run.series("solid_mass");
     const double change = std::abs(mass.back().y - mass.front().y) / mass.front().y;
     checks.push_back({"mass", "relative change of the solid mass over the run", mass.back().y,
-                      mass.front().y, change, "relative", {}});
+                      mass.front().y, change, "relative", false, {}});
 }
 
 }  // namespace
@@ -67,14 +90,7 @@ std::vector<Check> buildChecks(const RunResults& run, const std::vector<Measured
         throw InputError(fmt::format("--packing '{}': valid packings are loose, dense", packing));
     }
     std::vector<Check> checks;
-    if (packing == "loose") {
-        addPaperCheck(checks, run, paper, packing, "H", "H(c=0.5)", 0.66, "paper_H");
-        addPaperCheck(checks, run, paper, packing, "L", "L(c=0.5)", 0.66, "paper_L");
-        addPaperCheck(checks, run, paper, packing, "L", "L(c=0.5)", 1.32, "paper_L");
-        addPaperCheck(checks, run, paper, packing, "L_c0.1", "L(c=0.1)", 1.32, "paper_L01");
-    } else {
-        addPaperCheck(checks, run, paper, packing, "L", "L(c=0.5)", 9.0, "paper_L");
-    }
+    for (const auto& p : paperChecks(packing)) addPaperCheck(checks, run, paper, packing, p);
     addExperimentChecks(checks, run, experiments, packing);
     addMassCheck(checks, run);
     return checks;
@@ -82,7 +98,7 @@ std::vector<Check> buildChecks(const RunResults& run, const std::vector<Measured
 
 std::string formatValue(const Check& c, double v) {
     if (std::isnan(v)) return "-";
-    return c.name == "mass" ? fmt::format("{:.6g}", v) : fmt::format("{:.2f} cm", 100 * v);
+    return c.length ? fmt::format("{:.2f} cm", 100 * v) : fmt::format("{:.6g}", v);
 }
 
 std::string formatError(const Check& c, double e) {

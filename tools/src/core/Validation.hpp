@@ -21,6 +21,7 @@ struct Check {
     double reference;         // the paper's or the experiment's (NaN for norms)
     double error;             // relative error, RMS [m], or relative change
     std::string errorKind;    // "relative", "rms [m]"
+    bool length;              // value and reference in m (shown in cm), else plain numbers
     std::optional<double> tolerance;
     bool passed() const { return !tolerance || error <= *tolerance; }
 };
