@@ -27,6 +27,10 @@ TEST(Report, MarkdownHtmlAndFiguresFromTheRun) {
               0)
         << e.str();
     const std::string md = gc::readTextFile(out / "report.md");
+    EXPECT_NE(md.find("2 mm grid (150 x 50 cells), tau_p model c1 (Eq. C.1), turbulence laminar, "
+                      "to t = 1.32 s; run state: pending."),
+              std::string::npos)
+        << md;
     EXPECT_NE(md.find("| paper_L@0.66 | 10.00 cm | 11.10 cm | 9.91 % | - | report |"), std::string::npos) << md;
     EXPECT_NE(md.find("![free surface at t = 0.66 s](gc-run-report_profile_0.66s.png)"), std::string::npos) << md;
     const std::string html = gc::readTextFile(out / "report.html");

@@ -1,6 +1,8 @@
 #include "core/Report.hpp"
 
+#include "core/CaseSpec.hpp"
 #include "core/Gnuplot.hpp"
+#include "core/RunState.hpp"
 #include "core/Table.hpp"
 
 #include <fmt/format.h>
@@ -146,6 +148,16 @@ std::vector<Figure> runFigures(const fs::path& dir, const ReportedRun& run,
     return f;
 }
 
+const char* equationOf(closures::ResponseTimeModel model) {
+    switch (model) {
+        case closures::ResponseTimeModel::RichardsonZaki: return "Eq. 23";
+        case closures::ResponseTimeModel::Engelund: return "Eq. 24";
+        case closures::ResponseTimeModel::LeeHuang: return "Eq. 27";
+        case closures::ResponseTimeModel::LeeHuangPiecewise: return "Eq. C.1";
+    }
+    return "?";
+}
+
 std::string checksMarkdown(const std::vector<Check>& checks) {
     std::string md = "| check | run | reference | error | tolerance | status |\n|---|---|---|---|---|---|\n";
     for (const auto& c : checks) {
@@ -157,6 +169,22 @@ std::string checksMarkdown(const std::vector<Check>& checks) {
 }
 
 }  // namespace
+
+std::string describeRun(const fs::path& runDir) {
+    const CaseSpec spec = readCaseSpec(runDir / "case-spec.ini", {});
+    std::string line = fmt::format(
+        "{:g} mm grid ({} x {} cells), tau_p model {} ({}), turbulence {}, to t = {:g} s",
+        spec.cellSize * 1000, spec.cellsX(), spec.cellsY(),
+        closures::toString(spec.responseTimeModel), equationOf(spec.responseTimeModel),
+        spec.turbulence.model, spec.time.end);
+    const RunState state = readRunState(runDir);
+    if (state.status == RunStatus::Done) {
+        line += fmt::format("; {:.0f} s of wall time", state.wallSeconds);
+    } else {
+        line += fmt::format("; run state: {}", toString(state.status));
+    }
+    return line + ".";
+}
 
 std::string markdownToHtml(const std::string& md) {
     std::istringstream lines(md);
@@ -206,6 +234,7 @@ void writeReport(const std::vector<ReportedRun>& runs,
                      "comes from the runs.\n\n";
     for (const auto& run : runs) {
         md += fmt::format("## {} ({} packing)\n\n", run.name, run.packing);
+        if (!run.setup.empty()) md += run.setup + "\n\n";
         md += checksMarkdown(run.checks) + "\n";
         for (const auto& f : runFigures(outDir, run, experiments)) {
             md += fmt::format("![{}]({})\n\n", f.caption, f.file);

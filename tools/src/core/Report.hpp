@@ -18,9 +18,15 @@ namespace gc {
 struct ReportedRun {
     std::string name;       // section title and figure prefix
     std::string packing;    // loose or dense
+    std::string setup;      // what was run (describeRun)
     RunResults results;
     std::vector<Check> checks;
 };
+
+// One sentence saying what a run directory holds: grid and cells, tau_p
+// model, turbulence model, end time, and the wall time of its last attempt
+// once it has one. Reads its case-spec.ini and run-state.
+std::string describeRun(const std::filesystem::path& runDir);
 
 // The subset of Markdown these reports use (headings, tables, images,
 // paragraphs) as a standalone HTML page.

@@ -87,7 +87,8 @@ int validateCampaign(const Args& args, Context& ctx) {
         const std::string text = checksText(checks);
         writeFileAtomically(fs::path(out) / ("validation-" + plan[i].spec + ".txt"), text);
         fmt::print(ctx.out, "\n{} ({} packing):\n{}", plan[i].spec, plan[i].packing, text);
-        reported.push_back({plan[i].spec, plan[i].packing, std::move(results), std::move(checks)});
+        reported.push_back({plan[i].spec, plan[i].packing, describeRun(runDirs[i]), std::move(results),
+                            std::move(checks)});
     }
     if (!reported.empty()) {
         writeReport(reported, measured, fs::path(out) / "report");

@@ -37,7 +37,7 @@ int report(const Args& args, Context& ctx) {
         RunResults results = readRunResults(runs[i]);
         auto checks = buildChecks(results, measured, paper, packing);
         reported.push_back({std::filesystem::path(runs[i]).filename().string(), packing,
-                            std::move(results), std::move(checks)});
+                            describeRun(runs[i]), std::move(results), std::move(checks)});
     }
     writeReport(reported, measured, out);
     fmt::print(ctx.out, "wrote {0}/report.md and {0}/report.html\n", out);
