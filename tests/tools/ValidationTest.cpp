@@ -45,6 +45,21 @@ TEST(RunResults, AResumedRunReadsAsOne) {
     EXPECT_DOUBLE_EQ(L[1].y, 0.105);
 }
 
+TEST(RunResults, ARunRestartedFromTheSameTimeReadsItsLatestAttempt) {
+    // Interrupted before its first write, a run restarts from 0 and
+    // OpenFOAM, finding the first attempt's file, writes collapseDiagnostics_0.dat.
+    const fs::path run = syntheticRun("restarted");
+    std::ofstream(run / "postProcessing/collapse/0/collapseDiagnostics_0.dat")
+        << kHeader << "0.01\t0.048\t0.061\t0.05\t0.062\t0.553\t250\t-40\t230\t1\n"
+        << "0.66\t0.032\t0.107\t0.04\t0.16\t0.554\t200\t-20\t180\t1\n"
+        << "1.32\t0.031\t0.13\t0.04\t0.2\t0.554\t200\t-20\t180\t1\n";
+    const auto L = gc::readRunResults(run).series("L(c=0.5)");
+    ASSERT_EQ(L.size(), 3u);
+    EXPECT_DOUBLE_EQ(L[0].y, 0.061);
+    EXPECT_DOUBLE_EQ(L[1].y, 0.107);
+    EXPECT_DOUBLE_EQ(L[2].x, 1.32);
+}
+
 TEST(RunResults, NoOutputIsAnInputError) {
     EXPECT_THROW(gc::readRunResults(fs::path(::testing::TempDir()) / "gc-no-run"), gc::InputError);
 }

@@ -108,7 +108,13 @@ RunResults readRunResults(const fs::path& runDir) {
     });
     RunResults r;
     for (const auto& dir : starts) {
-        if (fs::exists(dir / "collapseDiagnostics.dat")) readDiagnostics(dir / "collapseDiagnostics.dat", r);
+        // An attempt restarted from the same time as an earlier one finds the
+        // earlier file there, and OpenFOAM names its own after the start
+        // time: read it second, so that its rows replace the earlier ones.
+        for (const auto& name : {std::string("collapseDiagnostics.dat"),
+                                 "collapseDiagnostics_" + dir.filename().string() + ".dat"}) {
+            if (fs::exists(dir / name)) readDiagnostics(dir / name, r);
+        }
         for (const char* level : {"0.5", "0.1"}) {
             const fs::path p = dir / (std::string("profile_c") + level + ".dat");
             if (fs::exists(p)) readProfiles(p, level, r);
