@@ -14,14 +14,22 @@ namespace {
 struct NamedModel {
     const char* name;
     ResponseTimeModel model;
+    const char* equation;
 };
 
 constexpr NamedModel kModels[] = {
-    {"rz", ResponseTimeModel::RichardsonZaki},
-    {"engelund", ResponseTimeModel::Engelund},
-    {"new", ResponseTimeModel::LeeHuang},
-    {"c1", ResponseTimeModel::LeeHuangPiecewise},
+    {"rz", ResponseTimeModel::RichardsonZaki, "Eq. 23"},
+    {"engelund", ResponseTimeModel::Engelund, "Eq. 24"},
+    {"new", ResponseTimeModel::LeeHuang, "Eq. 27"},
+    {"c1", ResponseTimeModel::LeeHuangPiecewise, "Eq. C.1"},
 };
+
+const NamedModel& entryOf(ResponseTimeModel model) {
+    for (const auto& m : kModels) {
+        if (m.model == model) return m;
+    }
+    throw std::logic_error("unnamed ResponseTimeModel");
+}
 
 // Left side minus right side of Eq. (28).
 double camenenMinusEngelund(double c, double Re, const ResponseTimeParameters& p) {
@@ -47,12 +55,9 @@ ResponseTimeModel parseResponseTimeModel(const std::string& name) {
         fmt::format("unknown tau_p model '{}': valid models are rz, engelund, new, c1", name));
 }
 
-std::string toString(ResponseTimeModel model) {
-    for (const auto& m : kModels) {
-        if (m.model == model) return m.name;
-    }
-    throw std::logic_error("unnamed ResponseTimeModel");
-}
+std::string toString(ResponseTimeModel model) { return entryOf(model).name; }
+
+std::string equationOf(ResponseTimeModel model) { return entryOf(model).equation; }
 
 const std::vector<std::string>& responseTimeModelNames() {
     static const std::vector<std::string> names = [] {

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -20,6 +21,12 @@ namespace {
 const fs::path kReference = fs::path(GC_SOURCE_DIR) / "reference-data";
 using gc::test::kHeader;
 using gc::test::syntheticRun;
+
+std::map<std::string, gc::Check> byName(const std::vector<gc::Check>& checks) {
+    std::map<std::string, gc::Check> m;
+    for (const auto& c : checks) m.emplace(c.name, c);
+    return m;
+}
 
 }  // namespace
 
@@ -70,13 +77,12 @@ TEST(Validation, PaperChecksAndNormsOnKnownNumbers) {
     gc::MeasuredSeries profile{"loose.profile.0.66", gc::MeasuredSeries::Kind::Profile, "loose",
                                0.66, false, "", {{0.05, 0.022}}};  // simulated h(0.05) = 0.02
     auto checks = gc::buildChecks(run, {profile}, paper, "loose");
-    std::map<std::string, gc::Check> byName;
-    for (const auto& c : checks) byName.emplace(c.name, c);
-    EXPECT_NEAR(byName.at("paper_L@0.66").error, (0.111 - 0.10) / 0.111, 1e-12);
-    EXPECT_NEAR(byName.at("paper_H@0.66").error, 0.0, 1e-12);
-    EXPECT_NEAR(byName.at("profile_rms@0.66").error, 0.002, 1e-12);
-    EXPECT_EQ(byName.count("paper_L@1.32"), 0u);  // the run stops at 0.66 s
-    EXPECT_NEAR(byName.at("mass").error, 0.0, 1e-15);
+    const auto named = byName(checks);
+    EXPECT_NEAR(named.at("paper_L@0.66").error, (0.111 - 0.10) / 0.111, 1e-12);
+    EXPECT_NEAR(named.at("paper_H@0.66").error, 0.0, 1e-12);
+    EXPECT_NEAR(named.at("profile_rms@0.66").error, 0.002, 1e-12);
+    EXPECT_EQ(named.count("paper_L@1.32"), 0u);  // the run stops at 0.66 s
+    EXPECT_NEAR(named.at("mass").error, 0.0, 1e-15);
 
     gc::applyTolerances(checks, {{"paper_L", 0.05}, {"paper_H", 0.01}});
     for (const auto& c : checks) {
@@ -103,17 +109,15 @@ TEST(Validation, DenseRunsAreCheckedForDilatancyHeightAndRunout) {
         << "0.5\t0.042\t0.061\t0.043\t0.065\t0.5678\t10\t-8000\t-90\t1\n"
         << "9\t0.0399\t0.12\t0.042\t0.15\t0.556\t10\t-100\t-1\t1\n";
     const auto paper = gc::loadPaperValues(kReference / "lee-huang-paper.csv");
-    const auto checks = gc::buildChecks(gc::readRunResults(run), {}, paper, "dense");
-    std::map<std::string, gc::Check> byName;
-    for (const auto& c : checks) byName.emplace(c.name, c);
-    const auto& cmax = byName.at("paper_cmax@0.5");  // Sect. 4.3: 0.58 -> 0.565 within 0.5 s
+    const auto named = byName(gc::buildChecks(gc::readRunResults(run), {}, paper, "dense"));
+    const auto& cmax = named.at("paper_cmax@0.5");  // Sect. 4.3: 0.58 -> 0.565 within 0.5 s
     EXPECT_NEAR(cmax.error, (0.5678 - 0.565) / 0.565, 1e-12);
     EXPECT_EQ(gc::formatValue(cmax, cmax.value), "0.5678");
-    const auto& H = byName.at("paper_H@9");  // Sect. 4.6: H stays at H_i = 4.2 cm
+    const auto& H = named.at("paper_H@9");  // Sect. 4.6: H stays at H_i = 4.2 cm
     EXPECT_NEAR(H.error, (0.042 - 0.0399) / 0.042, 1e-12);
     EXPECT_EQ(gc::formatValue(H, H.reference), "4.20 cm");
-    EXPECT_NEAR(byName.at("paper_L@9").error, (0.135 - 0.12) / 0.135, 1e-12);  // Table 4
-    EXPECT_EQ(byName.count("paper_L01@1.32"), 0u);  // a loose check
+    EXPECT_NEAR(named.at("paper_L@9").error, (0.135 - 0.12) / 0.135, 1e-12);  // Table 4
+    EXPECT_EQ(named.count("paper_L01@1.32"), 0u);  // a loose check
 }
 
 TEST(Validation, CommandExitsNonZeroWhenAToleranceFails) {

@@ -65,16 +65,25 @@ std::vector<PaperValue> loadPaperValues(const std::filesystem::path& csv) {
     return values;
 }
 
-std::optional<double> paperBaseValue(const std::vector<PaperValue>& values,
-                                     const std::string& packing, const std::string& quantity,
-                                     double time) {
+const PaperValue* paperBaseEntry(const std::vector<PaperValue>& values, const std::string& packing,
+                                 const std::string& quantity, double time) {
     for (const auto& v : values) {
         if (v.packing == packing && v.variant == "base" && v.quantity == quantity &&
             std::abs(v.time - time) < 1e-9) {
-            return v.unit == "cm" ? v.value * 0.01 : v.value;
+            return &v;
         }
     }
-    return std::nullopt;
+    return nullptr;
+}
+
+double siValue(const PaperValue& v) { return v.unit == "cm" ? v.value * 0.01 : v.value; }
+
+std::optional<double> paperBaseValue(const std::vector<PaperValue>& values,
+                                     const std::string& packing, const std::string& quantity,
+                                     double time) {
+    const PaperValue* v = paperBaseEntry(values, packing, quantity, time);
+    if (!v) return std::nullopt;
+    return siValue(*v);
 }
 
 }  // namespace gc

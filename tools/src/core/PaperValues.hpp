@@ -31,8 +31,14 @@ PackingCase packingCase(const std::string& packing);
 
 std::vector<PaperValue> loadPaperValues(const std::filesystem::path& csv);
 
-// The base-case value of `quantity` for a packing at a time, in SI units
-// (cm converted to m).
+// The base-case row of `quantity` for a packing at a time, if the paper has one.
+const PaperValue* paperBaseEntry(const std::vector<PaperValue>& values, const std::string& packing,
+                                 const std::string& quantity, double time);
+
+// A row's value in SI units (cm converted to m).
+double siValue(const PaperValue& v);
+
+// The base-case value of `quantity` for a packing at a time, in SI units.
 std::optional<double> paperBaseValue(const std::vector<PaperValue>& values,
                                      const std::string& packing, const std::string& quantity,
                                      double time);

@@ -148,16 +148,6 @@ std::vector<Figure> runFigures(const fs::path& dir, const ReportedRun& run,
     return f;
 }
 
-const char* equationOf(closures::ResponseTimeModel model) {
-    switch (model) {
-        case closures::ResponseTimeModel::RichardsonZaki: return "Eq. 23";
-        case closures::ResponseTimeModel::Engelund: return "Eq. 24";
-        case closures::ResponseTimeModel::LeeHuang: return "Eq. 27";
-        case closures::ResponseTimeModel::LeeHuangPiecewise: return "Eq. C.1";
-    }
-    return "?";
-}
-
 std::string checksMarkdown(const std::vector<Check>& checks) {
     std::string md = "| check | run | reference | error | tolerance | status |\n|---|---|---|---|---|---|\n";
     for (const auto& c : checks) {
@@ -175,7 +165,7 @@ std::string describeRun(const fs::path& runDir) {
     std::string line = fmt::format(
         "{:g} mm grid ({} x {} cells), tau_p model {} ({}), turbulence {}, to t = {:g} s",
         spec.cellSize * 1000, spec.cellsX(), spec.cellsY(),
-        closures::toString(spec.responseTimeModel), equationOf(spec.responseTimeModel),
+        closures::toString(spec.responseTimeModel), closures::equationOf(spec.responseTimeModel),
         spec.turbulence.model, spec.time.end);
     const RunState state = readRunState(runDir);
     if (state.status == RunStatus::Done) {

@@ -25,20 +25,19 @@ struct PaperCheck {
     const char* column;    // of collapseDiagnostics.dat
     double time;           // [s]
     const char* name;      // the check's name before "@time"
-    bool length;
 };
 
 const std::vector<PaperCheck>& paperChecks(const std::string& packing) {
     static const std::vector<PaperCheck> loose{
-        {"H", "H(c=0.5)", 0.66, "paper_H", true},         // Table 3
-        {"L", "L(c=0.5)", 0.66, "paper_L", true},         // Table 3
-        {"L", "L(c=0.5)", 1.32, "paper_L", true},         // Sect. 4.2
-        {"L_c0.1", "L(c=0.1)", 1.32, "paper_L01", true},  // Sect. 4.2
+        {"H", "H(c=0.5)", 0.66, "paper_H"},         // Table 3
+        {"L", "L(c=0.5)", 0.66, "paper_L"},         // Table 3
+        {"L", "L(c=0.5)", 1.32, "paper_L"},         // Sect. 4.2
+        {"L_c0.1", "L(c=0.1)", 1.32, "paper_L01"},  // Sect. 4.2
     };
     static const std::vector<PaperCheck> dense{
-        {"c_max", "c_max", 0.5, "paper_cmax", false},  // Sect. 4.3, Fig. 8b: the dilatancy
-        {"H", "H(c=0.5)", 9.0, "paper_H", true},       // Sect. 4.6: H stays at H_i
-        {"L", "L(c=0.5)", 9.0, "paper_L", true},       // Table 4
+        {"c_max", "c_max", 0.5, "paper_cmax"},  // Sect. 4.3, Fig. 8b: the dilatancy
+        {"H", "H(c=0.5)", 9.0, "paper_H"},      // Sect. 4.6: H stays at H_i
+        {"L", "L(c=0.5)", 9.0, "paper_L"},      // Table 4
     };
     return packing == "loose" ? loose : dense;
 }
@@ -46,14 +45,15 @@ const std::vector<PaperCheck>& paperChecks(const std::string& packing) {
 void addPaperCheck(std::vector<Check>& checks, const RunResults& run,
                    const std::vector<PaperValue>& paper, const std::string& packing,
                    const PaperCheck& p) {
-    const auto reference = paperBaseValue(paper, packing, p.quantity, p.time);
+    const PaperValue* entry = paperBaseEntry(paper, packing, p.quantity, p.time);
     const auto series = run.series(p.column);
-    if (!reference || !covers(series, p.time)) return;
+    if (!entry || !covers(series, p.time)) return;
+    const double reference = siValue(*entry);
     const double value = interpolate(series, std::min(p.time, series.back().x));
     checks.push_back({fmt::format("{}@{:g}", p.name, p.time),
                       fmt::format("{} at t = {:g} s, paper's base case", p.column, p.time), value,
-                      *reference, std::abs(value - *reference) / *reference, "relative", p.length,
-                      {}});
+                      reference, std::abs(value - reference) / reference, "relative",
+                      entry->unit == "cm", {}});
 }
 
 void addExperimentChecks(std::vector<Check>& checks, const RunResults& run,
