@@ -1,50 +1,53 @@
 # The pipeline library (every stage and command, unit-tested) and the thin
-# `collapse` executable.
+# `collapse` executable. The sources are listed by stage, bottom first:
+# common <- spec <- casegen <- run <- results <- validation <- report <-
+# studies <- cli <- commands <- app; a folder includes only those before it.
 add_library(gc_pipeline STATIC
+    src/common/Gnuplot.cpp
+    src/common/IniFile.cpp
+    src/common/Process.cpp
+    src/common/Suggest.cpp
+    src/common/Table.cpp
+    src/spec/CaseSpec.cpp
+    src/casegen/CaseWriter.cpp
+    src/casegen/TwoPhaseEulerFoamCase.cpp
+    src/run/Engine.cpp
+    src/run/LocalEngine.cpp
+    src/run/RunState.cpp
+    src/run/Runner.cpp
+    src/run/Slurm.cpp
+    src/run/SlurmEngine.cpp
+    src/results/Extraction.cpp
+    src/results/Hdf5File.cpp
+    src/results/RunResults.cpp
+    src/validation/Comparison.cpp
+    src/validation/Experiments.cpp
+    src/validation/PaperValues.cpp
+    src/validation/Validation.cpp
+    src/report/ClosureSeries.cpp
+    src/report/Report.cpp
+    src/studies/Benchmark.cpp
+    src/studies/GridConvergence.cpp
+    src/studies/Sensitivity.cpp
     src/cli/Command.cpp
-    src/cli/Commands.cpp
     src/cli/EngineOptions.cpp
     src/cli/Interrupt.cpp
     src/cli/Options.cpp
-    src/commands/bench/Bench.cpp
-    src/commands/campaign/Campaign.cpp
+    src/commands/bench/BenchCommand.cpp
+    src/commands/campaign/CampaignCommand.cpp
     src/commands/campaign/GridCampaign.cpp
     src/commands/campaign/SensitivityCampaign.cpp
-    src/commands/closures/Cr.cpp
-    src/commands/closures/Plot.cpp
+    src/commands/closures/ClosurePlotCommand.cpp
+    src/commands/closures/ClosureTableCommand.cpp
+    src/commands/closures/CriticalConcentrationCommand.cpp
     src/commands/closures/ResponseTimeOptions.cpp
-    src/commands/closures/Table.cpp
-    src/commands/closures/Taup.cpp
-    src/commands/extract/Extract.cpp
-    src/commands/generate/Generate.cpp
-    src/commands/report/Report.cpp
-    src/commands/run/Run.cpp
-    src/commands/validate/Validate.cpp
-    src/core/Benchmark.cpp
-    src/core/CaseSpec.cpp
-    src/core/CaseWriter.cpp
-    src/core/Engine.cpp
-    src/core/EulerCase.cpp
-    src/core/ClosureSeries.cpp
-    src/core/Comparison.cpp
-    src/core/Extraction.cpp
-    src/core/Gnuplot.cpp
-    src/core/GridConvergence.cpp
-    src/core/Hdf5File.cpp
-    src/core/IniFile.cpp
-    src/core/LocalEngine.cpp
-    src/core/PaperValues.cpp
-    src/core/Process.cpp
-    src/core/ReferenceData.cpp
-    src/core/Report.cpp
-    src/core/RunResults.cpp
-    src/core/RunState.cpp
-    src/core/Sensitivity.cpp
-    src/core/Slurm.cpp
-    src/core/SlurmEngine.cpp
-    src/core/Suggest.cpp
-    src/core/Table.cpp
-    src/core/Validation.cpp)
+    src/commands/closures/TaupCommand.cpp
+    src/commands/extract/ExtractCommand.cpp
+    src/commands/generate/GenerateCommand.cpp
+    src/commands/report/ReportCommand.cpp
+    src/commands/run/RunCommand.cpp
+    src/commands/validate/ValidateCommand.cpp
+    src/app/Collapse.cpp)
 target_include_directories(gc_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     OUTPUT_VARIABLE GC_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)

@@ -1,6 +1,6 @@
 // collapse: the granular-collapse command line. Everything happens in the
 // library; this only hands over the arguments and the streams.
-#include "cli/Command.hpp"
+#include "app/Collapse.hpp"
 
 #include <iostream>
 

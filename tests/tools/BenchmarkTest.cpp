@@ -1,7 +1,7 @@
 // The benchmark's arithmetic and its reading of solver logs, on made-up
 // logs with known answers (the runs themselves: bench_smoke_test.sh).
-#include "core/Benchmark.hpp"
-#include "core/Table.hpp"
+#include "common/Table.hpp"
+#include "studies/Benchmark.hpp"
 
 #include <gtest/gtest.h>
 

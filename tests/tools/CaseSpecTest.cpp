@@ -1,9 +1,9 @@
 // Case specs: parsing, overrides, validation messages; case generation:
 // determinism, the refusal to overwrite another spec's case.
-#include "core/CaseSpec.hpp"
-#include "core/CaseWriter.hpp"
-#include "core/Errors.hpp"
+#include "casegen/CaseWriter.hpp"
 #include "closures/SolidStress.hpp"
+#include "common/Errors.hpp"
+#include "spec/CaseSpec.hpp"
 
 #include <gtest/gtest.h>
 

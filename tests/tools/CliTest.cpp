@@ -1,8 +1,8 @@
 // The CLI's closures commands: values, output formats, and every kind of
 // bad argument with its message and exit status.
-#include "cli/Command.hpp"
-#include "core/Errors.hpp"
-#include "core/Process.hpp"
+#include "app/Collapse.hpp"
+#include "common/Errors.hpp"
+#include "common/Process.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The validation arithmetic on cases with known answers.
-#include "core/Comparison.hpp"
+#include "validation/Comparison.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // `collapse extract`: the HDF5 file of a run, read back.
-#include "core/Extraction.hpp"
-#include "core/Hdf5File.hpp"
-#include "core/Process.hpp"
 #include "SyntheticRun.hpp"
+#include "common/Process.hpp"
+#include "results/Extraction.hpp"
+#include "results/Hdf5File.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // Grid-convergence estimates against series of known order, and the check
 // that every grid of a study starts from the same column.
-#include "core/CaseSpec.hpp"
-#include "core/Errors.hpp"
-#include "core/GridConvergence.hpp"
+#include "common/Errors.hpp"
+#include "spec/CaseSpec.hpp"
+#include "studies/GridConvergence.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // `collapse report` on a synthetic run and the real experiments.
-#include "cli/Command.hpp"
-#include "core/Process.hpp"
-#include "core/Table.hpp"
 #include "SyntheticRun.hpp"
+#include "app/Collapse.hpp"
+#include "common/Process.hpp"
+#include "common/Table.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Sensitivity plans read from the paper's Tables 3 and 4.
-#include "core/CaseSpec.hpp"
-#include "core/Errors.hpp"
-#include "core/Sensitivity.hpp"
+#include "common/Errors.hpp"
+#include "spec/CaseSpec.hpp"
+#include "studies/Sensitivity.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,11 +2,11 @@
 // reading of sbatch's, squeue's and the tasks' answers, and the engine
 // options of `collapse run`. The engine itself runs against a real SLURM
 // in tests/openfoam/slurm_engine_test.sh.
-#include "cli/Command.hpp"
-#include "core/Errors.hpp"
-#include "core/Process.hpp"
-#include "core/Slurm.hpp"
-#include "core/Table.hpp"
+#include "app/Collapse.hpp"
+#include "common/Errors.hpp"
+#include "common/Process.hpp"
+#include "common/Table.hpp"
+#include "run/Slurm.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // Reading a run's output back and the checks of `collapse validate`, on a
 // synthetic run whose numbers are known.
-#include "cli/Command.hpp"
-#include "core/Errors.hpp"
-#include "core/RunResults.hpp"
-#include "core/Validation.hpp"
 #include "SyntheticRun.hpp"
+#include "app/Collapse.hpp"
+#include "common/Errors.hpp"
+#include "results/RunResults.hpp"
+#include "validation/Validation.hpp"
 
 #include <gtest/gtest.h>
 

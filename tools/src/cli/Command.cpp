@@ -1,9 +1,7 @@
 #include "cli/Command.hpp"
 
-#include "cli/Commands.hpp"
-#include "closures/Parameters.hpp"
-#include "core/Errors.hpp"
-#include "core/Suggest.hpp"
+#include "common/Errors.hpp"
+#include "common/Suggest.hpp"
 
 #include <fmt/ostream.h>
 
@@ -46,26 +44,6 @@ int dispatch(const std::vector<Command>& table, const std::string& program, cons
         message += fmt::format(" (did you mean '{}'?)", *guess);
     }
     throw UsageError(message, fmt::format("'{} --help' lists the commands", program));
-}
-
-int run(const Args& args, Context& ctx) {
-    const auto fail = [&](ExitCode code, const std::string& message) {
-        fmt::print(ctx.err, "collapse: error: {}\n", message);
-        return static_cast<int>(code);
-    };
-    try {
-        return dispatch(topLevelCommands(), "collapse", args, ctx);
-    } catch (const UsageError& e) {
-        const int code = fail(ExitCode::Usage, e.what());
-        if (!e.usage().empty()) fmt::print(ctx.err, "{}\n", e.usage());
-        return code;
-    } catch (const InputError& e) {
-        return fail(ExitCode::InvalidInput, e.what());
-    } catch (const closures::ParameterError& e) {
-        return fail(ExitCode::InvalidInput, e.what());
-    } catch (const std::exception& e) {
-        return fail(ExitCode::Failure, e.what());
-    }
 }
 
 }  // namespace gc::cli

@@ -29,8 +29,4 @@ struct Command {
 int dispatch(const std::vector<Command>& table, const std::string& program, const Args& args,
              Context& ctx);
 
-// The entry point of the CLI: turns every error into one message on ctx.err
-// and an exit code (see ExitCode).
-int run(const Args& args, Context& ctx);
-
 }  // namespace gc::cli

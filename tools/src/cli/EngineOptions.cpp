@@ -1,6 +1,6 @@
 #include "cli/EngineOptions.hpp"
 
-#include "core/Errors.hpp"
+#include "common/Errors.hpp"
 
 #include <fmt/format.h>
 

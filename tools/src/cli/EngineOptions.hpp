@@ -4,7 +4,7 @@
 #pragma once
 
 #include "cli/Options.hpp"
-#include "core/Engine.hpp"
+#include "run/Engine.hpp"
 
 #include <string>
 

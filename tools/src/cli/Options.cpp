@@ -1,6 +1,6 @@
 #include "cli/Options.hpp"
 
-#include "core/Errors.hpp"
+#include "common/Errors.hpp"
 
 #include <fmt/ostream.h>
 

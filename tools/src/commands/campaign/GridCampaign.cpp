@@ -1,17 +1,18 @@
 // `collapse campaign grid`: one of the paper's cases on several grids, the
 // quantities of Tables 3 and 4 at their time on each, and how far the finest
 // grid is from converged (observed order, Richardson extrapolation, GCI).
-#include "commands/campaign/Campaign.hpp"
+#include "commands/campaign/CampaignCommand.hpp"
 
+#include "casegen/CaseWriter.hpp"
 #include "cli/Interrupt.hpp"
 #include "cli/Options.hpp"
-#include "core/CaseWriter.hpp"
-#include "core/Errors.hpp"
-#include "core/Gnuplot.hpp"
-#include "core/GridConvergence.hpp"
-#include "core/PaperValues.hpp"
-#include "core/Sensitivity.hpp"
-#include "core/Table.hpp"
+#include "common/Errors.hpp"
+#include "common/Gnuplot.hpp"
+#include "common/Table.hpp"
+#include "run/Runner.hpp"
+#include "studies/GridConvergence.hpp"
+#include "studies/Sensitivity.hpp"
+#include "validation/PaperValues.hpp"
 
 #include <fmt/ostream.h>
 

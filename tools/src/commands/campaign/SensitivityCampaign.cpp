@@ -1,15 +1,16 @@
 // `collapse campaign sensitivity`: the paper's Table 3 (loose) or Table 4
 // (dense) run by this solver: one run per varied value, the table of the
 // paper's H and L beside ours, and a tornado chart ranking the parameters.
-#include "commands/campaign/Campaign.hpp"
+#include "commands/campaign/CampaignCommand.hpp"
 
+#include "casegen/CaseWriter.hpp"
 #include "cli/Interrupt.hpp"
 #include "cli/Options.hpp"
-#include "core/CaseWriter.hpp"
-#include "core/Errors.hpp"
-#include "core/Gnuplot.hpp"
-#include "core/Sensitivity.hpp"
-#include "core/Table.hpp"
+#include "common/Errors.hpp"
+#include "common/Gnuplot.hpp"
+#include "common/Table.hpp"
+#include "run/Runner.hpp"
+#include "studies/Sensitivity.hpp"
 
 #include <fmt/ostream.h>
 #include <fmt/ranges.h>

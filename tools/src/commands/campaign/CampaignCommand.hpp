@@ -1,0 +1,43 @@
+#pragma once
+
+#include "cli/Command.hpp"
+#include "cli/EngineOptions.hpp"
+#include "cli/Options.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace gc::cli {
+
+// `collapse campaign validate|sensitivity|grid ...`
+int campaign(const Args& args, Context& ctx);
+
+// `collapse campaign sensitivity --out DIR --packing loose|dense [options]`
+int sensitivityCampaign(const Args& args, Context& ctx);
+
+// `collapse campaign grid --out DIR --packing loose|dense --cell-sizes M... [options]`
+int gridCampaign(const Args& args, Context& ctx);
+
+// What every campaign takes besides its own options.
+struct CampaignOptions {
+    std::string cases = GC_CASES_DEFAULT;
+    std::string referenceData = GC_REFERENCE_DATA_DEFAULT;
+    EngineOptions engine;  // resolve() after parsing
+};
+
+// --cases, --reference-data and the engine options of `collapse run`
+void addCampaignOptions(po::options_description& desc, CampaignOptions& options);
+
+// Writes <out>/<name>.md and .html, prints the page, and throws Failure
+// when some of the `runs` runs failed (the page shows their rows as -).
+void publishCampaignPage(const std::filesystem::path& out, const std::string& name,
+                         const std::string& md, const RunSummary& summary, std::size_t runs,
+                         Context& ctx);
+
+// Columns of a finished run's diagnostics at time t, read once; NaN when
+// the run is not done, ended before t, or predates the column.
+std::vector<double> finishedRunValues(const std::filesystem::path& run,
+                                      const std::vector<std::string>& columns, double t);
+
+}  // namespace gc::cli

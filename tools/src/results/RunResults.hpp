@@ -1,0 +1,32 @@
+// What a finished run left behind, read back: the collapseDiagnostics time
+// series and the contour profiles h(x) (postProcessing/collapse/<t0>/).
+#pragma once
+
+#include "common/Point.hpp"
+#include "diagnostics/ContourMetrics.hpp"
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace gc {
+
+struct RunResults {
+    std::vector<std::string> columns;          // "Time", "H(c=0.5)", ...
+    std::vector<std::vector<double>> rows;     // one per diagnostics write
+    // level ("0.5", "0.1") -> time -> profile
+    std::map<std::string, std::map<double, std::vector<diagnostics::ProfilePoint>>> profiles;
+
+    // (time, value) of a column; throws InputError naming the column when absent
+    std::vector<Point> series(const std::string& column) const;
+    // The profile of `level` written closest to `time`, if within `tolerance`
+    const std::vector<diagnostics::ProfilePoint>* profileNear(const std::string& level, double time,
+                                                              double tolerance) const;
+};
+
+// Reads <runDir>/postProcessing/collapse/<t0>/ (every start time, in order,
+// so that a resumed run reads as one). Throws InputError when nothing is there.
+RunResults readRunResults(const std::filesystem::path& runDir);
+
+}  // namespace gc

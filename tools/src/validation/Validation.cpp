@@ -1,0 +1,129 @@
+#include "validation/Validation.hpp"
+
+#include "common/Errors.hpp"
+#include "validation/Comparison.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cmath>
+#include <limits>
+
+namespace gc {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+bool covers(const std::vector<Point>& s, double t) {
+    return !s.empty() && t >= s.front().x - 1e-9 && t <= s.back().x + 1e-9;
+}
+
+// One of the paper's base values against one column of the run.
+struct PaperCheck {
+    const char* quantity;  // as in reference-data/lee-huang-paper.csv
+    const char* column;    // of collapseDiagnostics.dat
+    double time;           // [s]
+    const char* name;      // the check's name before "@time"
+};
+
+const std::vector<PaperCheck>& paperChecks(const std::string& packing) {
+    static const std::vector<PaperCheck> loose{
+        {"H", "H(c=0.5)", 0.66, "paper_H"},         // Table 3
+        {"L", "L(c=0.5)", 0.66, "paper_L"},         // Table 3
+        {"L", "L(c=0.5)", 1.32, "paper_L"},         // Sect. 4.2
+        {"L_c0.1", "L(c=0.1)", 1.32, "paper_L01"},  // Sect. 4.2
+    };
+    static const std::vector<PaperCheck> dense{
+        {"c_max", "c_max", 0.5, "paper_cmax"},  // Sect. 4.3, Fig. 8b: the dilatancy
+        {"H", "H(c=0.5)", 9.0, "paper_H"},      // Sect. 4.6: H stays at H_i
+        {"L", "L(c=0.5)", 9.0, "paper_L"},      // Table 4
+    };
+    return packing == "loose" ? loose : dense;
+}
+
+void addPaperCheck(std::vector<Check>& checks, const RunResults& run,
+                   const std::vector<PaperValue>& paper, const std::string& packing,
+                   const PaperCheck& p) {
+    const PaperValue* entry = paperBaseEntry(paper, packing, p.quantity, p.time);
+    const auto series = run.series(p.column);
+    if (!entry || !covers(series, p.time)) return;
+    const double reference = siValue(*entry);
+    const double value = interpolate(series, std::min(p.time, series.back().x));
+    checks.push_back({fmt::format("{}@{:g}", p.name, p.time),
+                      fmt::format("{} at t = {:g} s, paper's base case", p.column, p.time), value,
+                      reference, std::abs(value - reference) / reference, "relative",
+                      entry->unit == "cm", {}});
+}
+
+void addExperimentChecks(std::vector<Check>& checks, const RunResults& run,
+                         const std::vector<MeasuredSeries>& experiments, const std::string& packing) {
+    for (const auto& m : experiments) {
+        if (m.packing != packing || m.suspect) continue;
+        if (m.kind == MeasuredSeries::Kind::Front) {
+            const auto norms = compareTimeSeries(m.points, run.series("L(c=0.1)"));
+            if (norms.samples == 0) continue;
+            checks.push_back({"front_rms",
+                              fmt::format("L(c=0.1) against the visible front ({} times)", norms.samples),
+                              kNaN, kNaN, norms.rms, "rms [m]", true, {}});
+        } else if (const auto* profile = run.profileNear("0.5", m.time, 0.006)) {
+            const auto norms = compareProfile(m.points, *profile);
+            checks.push_back({fmt::format("profile_rms@{:g}", m.time),
+                              fmt::format("h(x) of c = 0.5 against the free surface at {:g} s", m.time),
+                              kNaN, kNaN, norms.rms, "rms [m]", true, {}});
+        }
+    }
+}
+
+void addMassCheck(std::vector<Check>& checks, const RunResults& run) {
+    const auto mass = run.series("solid_mass");
+    const double change = std::abs(mass.back().y - mass.front().y) / mass.front().y;
+    checks.push_back({"mass", "relative change of the solid mass over the run", mass.back().y,
+                      mass.front().y, change, "relative", false, {}});
+}
+
+}  // namespace
+
+std::vector<Check> buildChecks(const RunResults& run, const std::vector<MeasuredSeries>& experiments,
+                               const std::vector<PaperValue>& paper, const std::string& packing) {
+    if (packing != "loose" && packing != "dense") {
+        throw InputError(fmt::format("--packing '{}': valid packings are loose, dense", packing));
+    }
+    std::vector<Check> checks;
+    for (const auto& p : paperChecks(packing)) addPaperCheck(checks, run, paper, packing, p);
+    addExperimentChecks(checks, run, experiments, packing);
+    addMassCheck(checks, run);
+    return checks;
+}
+
+std::string formatValue(const Check& c, double v) {
+    if (std::isnan(v)) return "-";
+    return c.length ? fmt::format("{:.2f} cm", 100 * v) : fmt::format("{:.6g}", v);
+}
+
+std::string formatError(const Check& c, double e) {
+    if (std::isnan(e)) return "-";
+    return c.errorKind == "relative" ? fmt::format("{:.3g} %", 100 * e) : fmt::format("{:.2f} cm", 100 * e);
+}
+
+std::string statusOf(const Check& c) { return !c.tolerance ? "report" : c.passed() ? "ok" : "FAIL"; }
+
+void applyTolerances(std::vector<Check>& checks, const std::map<std::string, double>& tolerances) {
+    for (const auto& [key, tolerance] : tolerances) {
+        bool matched = false;
+        for (auto& c : checks) {
+            if (c.name == key || c.name.rfind(key + "@", 0) == 0) {
+                c.tolerance = tolerance;
+                matched = true;
+            }
+        }
+        if (!matched) {
+            std::vector<std::string> names;
+            for (const auto& c : checks) names.push_back(c.name);
+            throw InputError(fmt::format("--tolerance {}: no such check in this run; checks: {}", key,
+                                         fmt::join(names, ", ")));
+        }
+    }
+}
+
+}  // namespace gc
