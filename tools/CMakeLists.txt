@@ -17,6 +17,7 @@ add_library(gc_pipeline STATIC
     src/run/Runner.cpp
     src/run/Slurm.cpp
     src/run/SlurmEngine.cpp
+    src/run/TimeDirectories.cpp
     src/results/Extraction.cpp
     src/results/Hdf5File.cpp
     src/results/RunResults.cpp

@@ -3,8 +3,10 @@
 #  1. three runs on 2 workers, one made to diverge: the other two finish,
 #     the failure is reported with the tail of its log, exit status 1, and
 #     a second call redoes nothing;
-#  2. a campaign killed with kill -9 mid-run resumes from the last written
-#     time and finishes, with the same H and L as an uninterrupted run;
+#  2. a campaign killed with kill -9 mid-run, its latest time then cut short
+#     as a kill during a write leaves it, sets that time aside, resumes from
+#     the one before and finishes, with the same H and L as an
+#     uninterrupted run;
 #  3. SIGINT stops it cleanly: exit status 130, the run back to pending;
 #  4. --ranks 2 decomposes and runs on 2 MPI ranks, with the serial H and L,
 #     and reconstructs the written times.
@@ -45,8 +47,17 @@ pgid=$(ps -o pgid= -p $! | tr -d ' ')
 kill -9 -- "-$pgid"
 sleep 0.5
 grep -q "^status=running" "$work/killed/run-state" || { echo "killed run is not marked running"; exit 1; }
-collapse run "$work/killed" > "$work/resumed.out" 2>&1
+# The kill may or may not have landed while a time was being written: cut
+# the latest time's Us short as such a kill does, so that the resume meets a
+# torn write every time.
+latest=$(cd "$work/killed" && ls -d [0-9]* | sort -g | tail -1)
+[ "$latest" != 0 ] || { echo "no time written before the kill"; exit 1; }
+truncate -s 2000 "$work/killed/$latest/Us"
+collapse run "$work/killed" > "$work/resumed.out" 2>&1 || { cat "$work/resumed.out"; exit 1; }
 grep -q "killed: resuming" "$work/resumed.out" || { cat "$work/resumed.out"; exit 1; }
+grep -q "killed: time $latest is incomplete (.*Us cut short); set aside as .*$latest.torn" "$work/resumed.out" \
+    || { echo "the torn time $latest was not set aside:"; cat "$work/resumed.out"; exit 1; }
+[ -f "$work/killed/$latest.torn/Us" ] || { echo "the torn time was not kept"; exit 1; }
 for column in 'H(c=0.5)' 'L(c=0.5)'; do
     check "resumed $column [m]" "$(diagnostics_column "$work/killed" "$column")" \
         near "$(diagnostics_column "$work/whole" "$column"):0.001"

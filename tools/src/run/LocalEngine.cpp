@@ -4,6 +4,7 @@
 #include "common/Process.hpp"
 #include "common/Table.hpp"
 #include "run/RunState.hpp"
+#include "run/TimeDirectories.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -123,6 +124,7 @@ private:
             return;
         }
         if (!mesh(c)) return;
+        for (const auto& line : setAsideTornTimes(c)) say(fmt::format("{}: {}", name, line));
         say(fmt::format("{}: {}", name, state.status == RunStatus::Running ? "resuming" : "starting"));
         const auto start = std::chrono::steady_clock::now();
         const std::vector<std::string> command =

@@ -5,6 +5,7 @@
 #include "common/Table.hpp"
 #include "run/RunState.hpp"
 #include "run/Slurm.hpp"
+#include "run/TimeDirectories.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -156,6 +157,7 @@ private:
         fs::create_directories(plan.logDir);
         for (const auto& c : cases) {
             fs::remove(c / kTaskResult);
+            for (const auto& line : setAsideTornTimes(c)) say(fmt::format("{}: {}", name(c), line));
             if (options_.ranks > 1 && !fs::exists(c / fmt::format("processor{}", options_.ranks - 1))) {
                 writeDecomposeParDict(c, options_.ranks);
             }

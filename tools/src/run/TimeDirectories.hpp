@@ -1,0 +1,26 @@
+// The written time directories of a case, checked before a run resumes from
+// the latest of them. A solver killed while it writes a time leaves a field
+// file cut short, or missing; OpenFOAM would resume from that time and stop
+// reading it ("Bad token"). Such a time is set aside (renamed to
+// <time>.torn, which OpenFOAM does not take for a time) and the run resumes
+// from the one before.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace gc {
+
+// True when every file under `timeDir` ends with OpenFOAM's closing divider
+// and it holds every field file that `reference` (the time before it, or 0)
+// holds at its top level, and its uniform/time.
+bool isCompleteTime(const std::filesystem::path& timeDir, const std::filesystem::path& reference);
+
+// Sets aside, from the latest down, every written time (not 0) of the case
+// that is incomplete in the case directory or in any processor directory:
+// renamed in each of them to <time>.torn (or .torn2, ...), never deleted.
+// Returns one line per time set aside, naming what was wrong.
+std::vector<std::string> setAsideTornTimes(const std::filesystem::path& caseDir);
+
+}  // namespace gc
