@@ -120,6 +120,36 @@ TEST(Validation, DenseRunsAreCheckedForDilatancyHeightAndRunout) {
     EXPECT_EQ(named.count("paper_L01@1.32"), 0u);  // a loose check
 }
 
+TEST(Validation, ALongRunIsCheckedForWhereAndWhetherItsFrontStops) {
+    const fs::path run = syntheticRun("rest-checks");
+    std::ofstream(run / "postProcessing/collapse/0/collapseDiagnostics.dat")
+        << kHeader << "0.01\t0.042\t0.06\t0.043\t0.062\t0.58\t10\t-9000\t-100\t1\n"
+        << "6\t0.042\t0.10\t0.043\t0.14\t0.556\t10\t-300\t-1\t1\n"
+        << "10\t0.042\t0.12\t0.043\t0.15\t0.556\t10\t-100\t-1\t1\n"
+        << "12\t0.042\t0.13\t0.043\t0.16\t0.556\t10\t-100\t-1\t1\n";
+    // At rest from 6 s: within 3 mm of its final 12.1 cm from then on
+    const gc::MeasuredSeries front{"dense.front", gc::MeasuredSeries::Kind::Front, "dense", 0, false, "",
+                                   {{1, 0.08}, {5, 0.115}, {6, 0.121}, {8, 0.1225}, {10, 0.121}}};
+    auto named = byName(gc::buildChecks(gc::readRunResults(run), {front}, {}, "dense"));
+    EXPECT_NEAR(named.at("final_L").error, 0.009, 1e-12);
+    EXPECT_NEAR(named.at("final_L01").error, 0.039, 1e-12);
+    const auto& motion = named.at("rest_motion@6-12");
+    EXPECT_NEAR(motion.value, 0.03, 1e-12);
+    EXPECT_EQ(gc::formatError(motion, motion.error), "3.00 cm");
+    const auto& speed = named.at("end_speed");  // over 10-12 s
+    EXPECT_NEAR(speed.value, 0.005, 1e-12);
+    EXPECT_EQ(gc::formatValue(speed, speed.value), "5.00 mm/s");
+
+    // A run that ends before the experiment has been at rest for a second is
+    // not judged on it
+    std::ofstream(run / "postProcessing/collapse/0/collapseDiagnostics.dat")
+        << kHeader << "0.01\t0.042\t0.06\t0.043\t0.062\t0.58\t10\t-9000\t-100\t1\n"
+        << "6.5\t0.042\t0.10\t0.043\t0.14\t0.556\t10\t-300\t-1\t1\n";
+    named = byName(gc::buildChecks(gc::readRunResults(run), {front}, {}, "dense"));
+    EXPECT_EQ(named.count("final_L"), 0u);
+    EXPECT_EQ(named.count("end_speed"), 0u);
+}
+
 TEST(Validation, CommandExitsNonZeroWhenAToleranceFails) {
     const fs::path run = syntheticRun("cli");
     const std::string experiments = GC_REFERENCE_DATA_DIR;

@@ -75,6 +75,51 @@ void addExperimentChecks(std::vector<Check>& checks, const RunResults& run,
     }
 }
 
+// The first measured time from which the front stays within `band` of its
+// last measured position: when the experiment's deposit has come to rest.
+double restTime(const std::vector<Point>& front, double band) {
+    double rest = front.back().x;
+    for (auto it = front.rbegin(); it != front.rend() && std::abs(it->y - front.back().y) <= band; ++it) {
+        rest = it->x;
+    }
+    return rest;
+}
+
+// Where the deposit ends, once the experiment's has stopped: the run's
+// fronts at its end against the experiment's final front, how far the
+// c = 0.5 front moves after the experiment is at rest (whole seconds from
+// its time of rest to the run's end), and its speed over the last two
+// seconds. Only for runs that end after the experiment has stopped.
+void addRestChecks(std::vector<Check>& checks, const RunResults& run,
+                   const std::vector<MeasuredSeries>& experiments, const std::string& packing) {
+    constexpr double kRestBand = 0.003;  // [m]: the digitization's scatter at rest
+    const auto L = run.series("L(c=0.5)");
+    const auto L01 = run.series("L(c=0.1)");
+    for (const auto& m : experiments) {
+        if (m.packing != packing || m.kind != MeasuredSeries::Kind::Front || m.points.empty()) continue;
+        const double rest = std::ceil(restTime(m.points, kRestBand) - 1e-9);
+        const double end = L.back().x;
+        if (end < rest + 1.0 - 1e-9) return;
+        const double final = m.points.back().y;
+        const double Lend = L.back().y;
+        checks.push_back({"final_L", fmt::format("L(c=0.5) at the run's end ({:g} s) against the "
+                                                 "experiment's final front", end),
+                          Lend, final, std::abs(Lend - final), "distance [m]", true, {}});
+        checks.push_back({"final_L01", fmt::format("L(c=0.1) at the run's end ({:g} s) against the "
+                                                   "experiment's final front", end),
+                          L01.back().y, final, std::abs(L01.back().y - final), "distance [m]", true, {}});
+        const double moved = Lend - interpolate(L, rest);
+        checks.push_back({fmt::format("rest_motion@{:g}-{:g}", rest, end),
+                          fmt::format("motion of L(c=0.5) from {:g} s, when the experiment's front has "
+                                      "stopped, to {:g} s", rest, end),
+                          moved, kNaN, std::abs(moved), "distance [m]", true, {}});
+        const double speed = (Lend - interpolate(L, end - 2.0)) / 2.0;
+        checks.push_back({"end_speed", fmt::format("speed of L(c=0.5) over {:g}-{:g} s", end - 2.0, end),
+                          speed, 0.0, std::abs(speed), "speed [m/s]", false, {}});
+        return;
+    }
+}
+
 void addMassCheck(std::vector<Check>& checks, const RunResults& run) {
     const auto mass = run.series("solid_mass");
     const double change = std::abs(mass.back().y - mass.front().y) / mass.front().y;
@@ -92,18 +137,22 @@ std::vector<Check> buildChecks(const RunResults& run, const std::vector<Measured
     std::vector<Check> checks;
     for (const auto& p : paperChecks(packing)) addPaperCheck(checks, run, paper, packing, p);
     addExperimentChecks(checks, run, experiments, packing);
+    addRestChecks(checks, run, experiments, packing);
     addMassCheck(checks, run);
     return checks;
 }
 
 std::string formatValue(const Check& c, double v) {
     if (std::isnan(v)) return "-";
+    if (c.errorKind == "speed [m/s]") return fmt::format("{:.2f} mm/s", 1000 * v);
     return c.length ? fmt::format("{:.2f} cm", 100 * v) : fmt::format("{:.6g}", v);
 }
 
 std::string formatError(const Check& c, double e) {
     if (std::isnan(e)) return "-";
-    return c.errorKind == "relative" ? fmt::format("{:.3g} %", 100 * e) : fmt::format("{:.2f} cm", 100 * e);
+    if (c.errorKind == "relative") return fmt::format("{:.3g} %", 100 * e);
+    if (c.errorKind == "speed [m/s]") return fmt::format("{:.2f} mm/s", 1000 * e);
+    return fmt::format("{:.2f} cm", 100 * e);
 }
 
 std::string statusOf(const Check& c) { return !c.tolerance ? "report" : c.passed() ? "ok" : "FAIL"; }

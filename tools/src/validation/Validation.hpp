@@ -19,8 +19,8 @@ struct Check {
     std::string description;
     double value;             // the run's number (m, or - for ratios)
     double reference;         // the paper's or the experiment's (NaN for norms)
-    double error;             // relative error, RMS [m], or relative change
-    std::string errorKind;    // "relative", "rms [m]"
+    double error;             // relative error, RMS [m], distance [m] or speed [m/s]
+    std::string errorKind;    // "relative", "rms [m]", "distance [m]", "speed [m/s]"
     bool length;              // value and reference in m (shown in cm), else plain numbers
     std::optional<double> tolerance;
     bool passed() const { return !tolerance || error <= *tolerance; }
@@ -30,8 +30,8 @@ struct Check {
 std::vector<Check> buildChecks(const RunResults& run, const std::vector<MeasuredSeries>& experiments,
                                const std::vector<PaperValue>& paper, const std::string& packing);
 
-// Display of a check's numbers: lengths in cm, relative errors in %, other
-// values as numbers; "-" for NaN.
+// Display of a check's numbers: lengths in cm, speeds in mm/s, relative
+// errors in %, other values as numbers; "-" for NaN.
 std::string formatValue(const Check& c, double v);
 std::string formatError(const Check& c, double e);
 std::string statusOf(const Check& c);  // "report" (no tolerance), "ok" or "FAIL"
