@@ -37,7 +37,9 @@ add_library(gc_pipeline STATIC
     src/commands/bench/BenchCommand.cpp
     src/commands/campaign/CampaignCommand.cpp
     src/commands/campaign/GridCampaign.cpp
+    src/commands/campaign/RefinementStudy.cpp
     src/commands/campaign/SensitivityCampaign.cpp
+    src/commands/campaign/TimestepCampaign.cpp
     src/commands/closures/ClosurePlotCommand.cpp
     src/commands/closures/ClosureTableCommand.cpp
     src/commands/closures/CriticalConcentrationCommand.cpp

@@ -146,6 +146,8 @@ int campaign(const Args& args, Context& ctx) {
          sensitivityCampaign},
         {"grid", "one case on several grids: observed order, Richardson extrapolation, GCI",
          gridCampaign},
+        {"timestep", "one case at several time steps: observed order, extrapolation to dt -> 0, GCI",
+         timestepCampaign},
     };
     return dispatch(table, "collapse campaign", args, ctx);
 }

@@ -10,7 +10,7 @@
 
 namespace gc::cli {
 
-// `collapse campaign validate|sensitivity|grid ...`
+// `collapse campaign validate|sensitivity|grid|timestep ...`
 int campaign(const Args& args, Context& ctx);
 
 // `collapse campaign sensitivity --out DIR --packing loose|dense [options]`
@@ -18,6 +18,9 @@ int sensitivityCampaign(const Args& args, Context& ctx);
 
 // `collapse campaign grid --out DIR --packing loose|dense --cell-sizes M... [options]`
 int gridCampaign(const Args& args, Context& ctx);
+
+// `collapse campaign timestep --out DIR --packing loose|dense --steps S... [options]`
+int timestepCampaign(const Args& args, Context& ctx);
 
 // What every campaign takes besides its own options.
 struct CampaignOptions {
