@@ -28,8 +28,12 @@ expected=$(awk '$1 == "0.2" { printf "%.3f", 100 * $3 }' "$run/postProcessing/co
 steps=$(grep -c '^Time = ' "$run/log.solver")
 row=$(grep "^| 2 | $steps |" "$out/timestep-loose.md") || { cat "$out/timestep-loose.md"; exit 1; }
 check "L(c=0.5) of the 2 ms row" "$(echo "$row" | awk -F'|' '{ gsub(/ /, "", $5); print $5 }')" near "$expected:0.0005"
+# Each level takes more steps than the one above it: a step above 2 ms can
+# land on the diagnostics' 0.01 s (a step may grow past 0.01/5 s)
 fine=$(grep -c '^Time = ' "$out/runs/max_delta_t_0.001/log.solver")
-[ "$fine" -gt "$steps" ] || { echo "the 1 ms level took $fine steps, the 2 ms one $steps"; exit 1; }
+coarse=$(grep -c '^Time = ' "$out/runs/max_delta_t_0.004/log.solver")
+[ "$fine" -gt "$steps" ] && [ "$steps" -gt "$coarse" ] \
+    || { echo "steps taken at 1, 2, 4 ms: $fine, $steps, $coarse"; exit 1; }
 grep -Eq '^\| L \(c = 0.5\) \[cm\] \| (monotone|oscillatory|diverging|unchanged) \|' "$out/timestep-loose.md" \
     || { cat "$out/timestep-loose.md"; exit 1; }
 cp "$out/timestep-loose.md" "$out.first.md"

@@ -72,6 +72,7 @@ int main(int argc, char *argv[])
     #include "createPhaseTimeControls.H"
     #include "phaseCourantNo.H"
     #include "setInitialDeltaT.H"
+    scalar wantedDeltaT = runTime.deltaTValue();  // before landing (setPhaseDeltaT.H)
 
     #include "updateClosures.H"
 
