@@ -120,6 +120,24 @@ TEST(Cli, ValuesOutOfRangeAreInvalidInput) {
     EXPECT_NE(r.err.find("use --vary rep"), std::string::npos);
 }
 
+TEST(Cli, TimestepCampaignRefusesBadStepsBeforeWritingAnything) {
+    const std::string out = ::testing::TempDir() + "/gc-timestep-refused";
+    std::filesystem::remove_all(out);
+    const auto same = collapse({"campaign", "timestep", "--out", out, "--packing", "loose", "--steps",
+                                "0.001", "0.001", "0.0005"});
+    EXPECT_EQ(same.code, kInvalid);
+    EXPECT_NE(same.err.find("--steps: every step must be different"), std::string::npos) << same.err;
+    const auto zero = collapse({"campaign", "timestep", "--out", out, "--packing", "loose", "--steps",
+                                    "0.001", "0"});
+    EXPECT_EQ(zero.code, kInvalid);
+    EXPECT_NE(zero.err.find("--steps 0: a step must be > 0"), std::string::npos) << zero.err;
+    const auto time = collapse({"campaign", "timestep", "--out", out, "--packing", "dense", "--steps",
+                                "0.001", "0.0005", "--time", "0"});
+    EXPECT_EQ(time.code, kInvalid);
+    EXPECT_NE(time.err.find("--time 0: must be > 0"), std::string::npos) << time.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 TEST(Cli, GridCampaignRefusesAGridThatCutsTheColumnBeforeWritingAnything) {
     const std::string out = ::testing::TempDir() + "/gc-grid-refused";
     std::filesystem::remove_all(out);

@@ -12,8 +12,6 @@
 
 #include <fmt/ostream.h>
 
-#include <algorithm>
-
 namespace gc::cli {
 
 namespace fs = std::filesystem;
@@ -41,12 +39,8 @@ int gridCampaign(const Args& args, Context& ctx) {
 
     const PackingCase packed = packingCase(packing);
     const fs::path specFile = fs::path(common.cases) / packed.spec;
-    std::sort(cellSizes.begin(), cellSizes.end());
-    if (std::adjacent_find(cellSizes.begin(), cellSizes.end()) != cellSizes.end()) {
-        throw InputError("--cell-sizes: every grid must be different");
-    }
     std::vector<CaseSpec> specs;
-    for (double h : cellSizes) {  // every grid is checked before anything is written
+    for (double h : sortedDistinct(cellSizes, "cell-sizes", "grid")) {  // every grid is checked before anything is written
         auto o = overrides;
         o.push_back(fmt::format("mesh.cell_size={:.17g}", h));
         o.push_back(fmt::format("time.end={:g}", packed.time));

@@ -149,6 +149,15 @@ std::string paperLine(const fs::path& referenceData, const std::string& packing,
 }
 
 
+std::vector<double> sortedDistinct(std::vector<double> levels, const std::string& option,
+                                   const std::string& level) {
+    std::sort(levels.begin(), levels.end());
+    if (std::adjacent_find(levels.begin(), levels.end()) != levels.end()) {
+        throw InputError(fmt::format("--{}: every {} must be different", option, level));
+    }
+    return levels;
+}
+
 int runRefinementStudy(const RefinementAxis& axis, const std::vector<RefinementLevel>& levels,
                        double reportTime, const fs::path& out, const RunOptions& runOptions,
                        const std::string& heading, const std::string& notes, Context& ctx) {

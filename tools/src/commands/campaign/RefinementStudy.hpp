@@ -38,6 +38,11 @@ int runRefinementStudy(const RefinementAxis& axis, const std::vector<RefinementL
                        double reportTime, const std::filesystem::path& out, const RunOptions& runOptions,
                        const std::string& heading, const std::string& notes, Context& ctx);
 
+// The levels of a study, smallest first; an InputError naming `option`
+// when two are the same ("--steps: every step must be different").
+std::vector<double> sortedDistinct(std::vector<double> levels, const std::string& option,
+                                   const std::string& level);
+
 // The paper's base-case H and L at time t, as one line of the page.
 std::string paperLine(const std::filesystem::path& referenceData, const std::string& packing, double t);
 

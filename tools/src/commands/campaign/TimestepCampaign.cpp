@@ -12,7 +12,6 @@
 
 #include <fmt/ostream.h>
 
-#include <algorithm>
 
 namespace gc::cli {
 
@@ -66,12 +65,8 @@ int timestepCampaign(const Args& args, Context& ctx) {
     if (!vm->count("time")) reportTime = packed.time;
     if (!(reportTime > 0)) throw InputError(fmt::format("--time {:g}: must be > 0", reportTime));
     const fs::path specFile = fs::path(common.cases) / packed.spec;
-    std::sort(steps.begin(), steps.end());
-    if (std::adjacent_find(steps.begin(), steps.end()) != steps.end()) {
-        throw InputError("--steps: every step must be different");
-    }
     std::vector<RefinementLevel> levels;
-    for (double step : steps) {  // every level is checked before anything is written
+    for (double step : sortedDistinct(steps, "steps", "step")) {  // every level is checked before anything is written
         if (!(step > 0)) throw InputError(fmt::format("--steps {:g}: a step must be > 0", step));
         levels.push_back({step, withStep(specFile, overrides, step, reportTime),
                           variantSlug(fmt::format("max_delta_t={:g}", step))});
