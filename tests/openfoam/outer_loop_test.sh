@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The outer loop converges: Case 2 on the 2 mm grid to 0.2 s with the
 # spec's 3 outer correctors and with 9 gives the same H and L of the c = 0.5
-# contour to 0.5 %. Without the mixture predictor (session 4's scheme) the
+# contour to 0.5 %. Without the mixture predictor (the scheme before it) the
 # same pair differed by several per cent (L 6.6 against 7.1 cm at 12 and 48
 # correctors), and more on finer grids (docs/numerics.md). On this grid the
 # Courant limit binds: no step may take the Courant number past maxCo = 0.1

@@ -11,7 +11,7 @@
 # the friction of partly filled cells, docs/numerics.md): H 2.842 cm, L
 # 10.332 cm within 2 % (nuMax 10 instead of 1: 2.844 and 10.330; without
 # the partly filled cells' friction: 2.633 and 11.363; with the wall cell's
-# viscosity on the bed: 2.555 and 11.388; session 4, 12 correctors
+# viscosity on the bed: 2.555 and 11.388; 12 correctors
 # without the predictor: 2.454 and 11.463; 3 without it: 2.49 and 11.32;
 # with upwind c 1.50 and 8.18).
 # Usage: regression_test.sh <case2-loose spec> <experiments dir> <work dir>
