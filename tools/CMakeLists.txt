@@ -11,6 +11,7 @@ add_library(gc_pipeline STATIC
     src/spec/CaseSpec.cpp
     src/casegen/CaseWriter.cpp
     src/casegen/TwoPhaseEulerFoamCase.cpp
+    src/run/CaseLock.cpp
     src/run/Engine.cpp
     src/run/LocalEngine.cpp
     src/run/RunState.cpp

@@ -9,7 +9,8 @@
 #     uninterrupted run;
 #  3. SIGINT stops it cleanly: exit status 130, the run back to pending;
 #  4. --ranks 2 decomposes and runs on 2 MPI ranks, with the serial H and L,
-#     and reconstructs the written times.
+#     and reconstructs the written times;
+#  5. two drivers started together on one case never run two solvers.
 # Usage: run_engine_test.sh <case2-loose spec> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -88,3 +89,19 @@ for column in 'H(c=0.5)' 'L(c=0.5)'; do
     check "2 ranks $column [m]" "$(diagnostics_column "$work/ranks2" "$column")" \
         near "$(diagnostics_column "$work/a" "$column"):0.01"
 done
+
+# 5. two drivers started together on one case: one runs it, the other
+#    leaves it alone, names the holder and exits with status 75
+generate_case "$1" "$work/twice" "${short[@]}"
+collapse run "$work/twice" > "$work/twice1.out" 2>&1 & first=$!
+collapse run "$work/twice" > "$work/twice2.out" 2>&1 & second=$!
+s1=0; wait $first || s1=$?
+s2=0; wait $second || s2=$?
+[ "$(cat "$work/twice1.out" "$work/twice2.out" | grep -c 'twice: starting')" = 1 ] \
+    || { echo "not exactly one driver started the run:"; cat "$work/twice1.out" "$work/twice2.out"; exit 1; }
+[ "$(grep -c '^Starting time loop' "$work/twice/log.solver")" = 1 ] || { echo "the solver ran more than once"; exit 1; }
+statuses=$(printf '%s\n' "$s1" "$s2" | sort | paste -sd' ')
+[ "$statuses" = "0 75" ] || { echo "exit statuses $statuses, not 0 and 75"; cat "$work/twice1.out" "$work/twice2.out"; exit 1; }
+grep -qh "twice: in use by pid [0-9]* on .* since .* UTC" "$work/twice1.out" "$work/twice2.out" \
+    || { echo "the second driver did not name the holder"; cat "$work/twice1.out" "$work/twice2.out"; exit 1; }
+grep -q "^status=done" "$work/twice/run-state" || { cat "$work/twice/run-state"; exit 1; }

@@ -10,7 +10,8 @@
 #     --retry-failed it resumes from its last written time, and H and L
 #     equal an uninterrupted run's;
 #  4. --ranks 2: srun runs the decomposed case, with the serial H and L,
-#     and the written times are reconstructed.
+#     and the written times are reconstructed;
+#  5. two drivers started together on one case submit it once.
 # Usage: slurm_engine_test.sh <case2-loose spec> <work dir>
 set -euo pipefail
 here=$(dirname "$0")
@@ -93,3 +94,18 @@ for column in 'H(c=0.5)' 'L(c=0.5)'; do
     check "2 ranks $column [m]" "$(diagnostics_column "$work/ranks2" "$column")" \
         near "$(diagnostics_column "$work/a" "$column"):0.01"
 done
+
+# 5. two drivers started together on one case: one submits and follows it,
+#    the other leaves it alone, names the holder and exits with status 75
+generate_case "$1" "$work/twice" "${short[@]}"
+collapse run "$work/twice" "${slurm[@]}" > "$work/twice1.out" 2>&1 & first=$!
+collapse run "$work/twice" "${slurm[@]}" > "$work/twice2.out" 2>&1 & second=$!
+s1=0; wait $first || s1=$?
+s2=0; wait $second || s2=$?
+statuses=$(printf '%s\n' "$s1" "$s2" | sort | paste -sd' ')
+[ "$statuses" = "0 75" ] || { echo "exit statuses $statuses, not 0 and 75"; cat "$work/twice1.out" "$work/twice2.out"; exit 1; }
+[ "$(cat "$work/twice1.out" "$work/twice2.out" | grep -c 'submitted 1 run as job array')" = 1 ] \
+    || { echo "not exactly one driver submitted the run:"; cat "$work/twice1.out" "$work/twice2.out"; exit 1; }
+grep -qh "twice: in use by pid [0-9]* on .* since .* UTC" "$work/twice1.out" "$work/twice2.out" \
+    || { echo "the second driver did not name the holder"; cat "$work/twice1.out" "$work/twice2.out"; exit 1; }
+[ "$(grep -c '^Starting time loop' "$work/twice/log.solver")" = 1 ] || { echo "the solver ran more than once"; exit 1; }

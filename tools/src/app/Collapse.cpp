@@ -58,6 +58,8 @@ int run(const Args& args, Context& ctx) {
         return code;
     } catch (const InputError& e) {
         return fail(ExitCode::InvalidInput, e.what());
+    } catch (const Busy& e) {
+        return fail(ExitCode::Busy, e.what());
     } catch (const gc::closures::ParameterError& e) {
         return fail(ExitCode::InvalidInput, e.what());
     } catch (const std::exception& e) {

@@ -12,6 +12,7 @@ enum class ExitCode : int {
     Failure = 1,       // the work itself failed (a run diverged, a tool is missing)
     Usage = 2,         // the command line is malformed: unknown command or option
     InvalidInput = 3,  // well-formed, but a value is out of range or inconsistent
+    Busy = 75,         // a case is being run by another process (EX_TEMPFAIL: try again later)
     Interrupted = 130,
 };
 
@@ -34,6 +35,12 @@ public:
 
 // The requested work could not be done.
 class Failure : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Another process is doing it: a campaign folder or case directory is locked.
+class Busy : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };

@@ -49,6 +49,8 @@ struct RunSummary {
     int failed = 0;       // failed now or before (not retried)
     int interrupted = 0;  // stopped by Ctrl-C (local: pending again; SLURM: still queued)
     int submitted = 0;    // SLURM, without waiting: queued or running when we returned
+    int busy = 0;         // driven by another process (its lock held): left alone
+    std::vector<std::string> busyCases;  // "case: in use by <holder> (<lock file>); left alone"
     std::vector<std::string> failures;  // "case: reason" with the tail of the log
 };
 

@@ -66,6 +66,7 @@ int validateCampaign(const Args& args, Context& ctx) {
     const auto measured = loadExperiments(experiments, fs::path(common.referenceData) / "rondon2011.ini");
     const std::vector<CampaignCase> plan{{"case2-loose", "loose", looseCell},
                                          {"case3-dense", "dense", denseCell}};
+    const CaseLock folder = lockCampaignFolder(out);
     std::vector<fs::path> runDirs;
     for (const auto& c : plan) {
         const auto spec = readCaseSpec(fs::path(common.cases) / (c.spec + ".ini"),
@@ -129,6 +130,14 @@ void publishCampaignPage(const fs::path& out, const std::string& name, const std
     if (summary.failed > 0) {
         throw Failure(fmt::format("{} of {} runs failed (their rows show -)", summary.failed, runs));
     }
+}
+
+CaseLock lockCampaignFolder(const fs::path& out) {
+    fs::create_directories(out);
+    if (auto lock = CaseLock::tryTake(out)) return std::move(*lock);
+    throw Busy(fmt::format("the campaign folder {} is in use by {} ({}); wait for it, or give "
+                           "another --out", out.string(), CaseLock::holder(out),
+                           caseLockFile(out).string()));
 }
 
 void addCampaignOptions(po::options_description& desc, CampaignOptions& o) {

@@ -3,6 +3,7 @@
 #include "cli/Command.hpp"
 #include "cli/EngineOptions.hpp"
 #include "cli/Options.hpp"
+#include "run/CaseLock.hpp"
 
 #include <filesystem>
 #include <string>
@@ -31,6 +32,11 @@ struct CampaignOptions {
 
 // --cases, --reference-data and the engine options of `collapse run`
 void addCampaignOptions(po::options_description& desc, CampaignOptions& options);
+
+// The campaign folder's lock (run/CaseLock.hpp), held while the campaign
+// runs: a second campaign on the same folder stops with a Busy error that
+// names the holder, before it writes anything.
+CaseLock lockCampaignFolder(const std::filesystem::path& out);
 
 // Writes <out>/<name>.md and .html, prints the page, and throws Failure
 // when some of the `runs` runs failed (the page shows their rows as -).

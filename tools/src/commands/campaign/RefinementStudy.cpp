@@ -161,6 +161,7 @@ std::vector<double> sortedDistinct(std::vector<double> levels, const std::string
 int runRefinementStudy(const RefinementAxis& axis, const std::vector<RefinementLevel>& levels,
                        double reportTime, const fs::path& out, const RunOptions& runOptions,
                        const std::string& heading, const std::string& notes, Context& ctx) {
+    const CaseLock folder = lockCampaignFolder(out);
     std::vector<fs::path> dirs;
     for (const auto& level : levels) {
         dirs.push_back(out / "runs" / level.slug);

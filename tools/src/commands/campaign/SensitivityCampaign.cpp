@@ -119,6 +119,7 @@ int sensitivityCampaign(const Args& args, Context& ctx) {
     const bool loose = packing == "loose";
     const PackingCase packed = packingCase(packing);
     const double t = packed.time;
+    const CaseLock folder = lockCampaignFolder(out);
     std::vector<fs::path> runs;
     for (const auto& v : plan) {  // every spec is checked before any run starts
         auto overrides = v.overrides;

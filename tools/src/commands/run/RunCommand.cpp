@@ -29,14 +29,20 @@ int runCommand(const Args& args, Context& ctx) {
     InterruptGuard guard;
     const auto summary =
         runCases({cases.begin(), cases.end()}, options, ctx.out, InterruptGuard::requested());
-    fmt::print(ctx.out, "[collapse run] {} done, {} failed, {} interrupted{}, of {}\n", summary.done,
+    fmt::print(ctx.out, "[collapse run] {} done, {} failed, {} interrupted{}{}, of {}\n", summary.done,
                summary.failed, summary.interrupted,
                summary.submitted ? fmt::format(", {} queued on SLURM", summary.submitted) : "",
+               summary.busy ? fmt::format(", {} in use by another process", summary.busy) : "",
                cases.size());
     if (summary.interrupted > 0 || InterruptGuard::requested()) return static_cast<int>(ExitCode::Interrupted);
     if (summary.failed > 0) {
         throw Failure(fmt::format("{} of {} runs failed:\n  {}", summary.failed, cases.size(),
                                   fmt::join(summary.failures, "\n  ")));
+    }
+    if (summary.busy > 0) {
+        fmt::print(ctx.err, "collapse: {} of {} runs are in use by another process:\n  {}\n", summary.busy,
+                   cases.size(), fmt::join(summary.busyCases, "\n  "));
+        return static_cast<int>(ExitCode::Busy);
     }
     return 0;
 }
