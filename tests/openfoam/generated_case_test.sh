@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Every dictionary `collapse generate` writes for the three Table 2 specs
-# parses with OpenFOAM's foamDictionary, and blockMesh + setFields make the
+# parses with OpenFOAM's foamDictionary, the case has the <name>.foam marker
+# that ParaView's reader opens, and blockMesh + setFields make the
 # mesh and column the spec asks for (5 mm: 60 x 20 cells; Case 2's column
 # on the cells whose centres lie inside it).
 # Usage: generated_case_test.sh <cases dir> <work dir>
@@ -13,6 +14,9 @@ for spec in "$1"/case1-dry.ini "$1"/case2-loose.ini "$1"/case3-dense.ini; do
         foamDictionary -keywords "$dict" > /dev/null 2>"$dir/foamDictionary.err" \
             || { echo "foamDictionary cannot parse $dict:"; cat "$dir/foamDictionary.err"; exit 1; }
     done
+    # ParaView opens the case by its <name>.foam marker
+    name=$(awk -F' *= *' '$1 == "case.name" { print $2 }' "$dir/case-spec.ini")
+    [ -f "$dir/$name.foam" ] || { echo "no $name.foam in $dir for ParaView:"; ls "$dir"; exit 1; }
     mesh_case "$dir"
     cells=$(grep -o 'nCells:[0-9]*' "$dir/constant/polyMesh/owner" | cut -d: -f2)
     check "$(basename "$spec") cells" "$cells" near "1200:0"

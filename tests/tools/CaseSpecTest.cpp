@@ -94,6 +94,12 @@ TEST(CaseSpec, OutOfRangeValuesNameKeyAndRange) {
     EXPECT_NE(errorOf(loose, {"tau_c=0"}).find("turbulence.tau_c = 0 is out of range: allowed > 0"),
               std::string::npos);
     EXPECT_NE(errorOf(loose, {"b"}).find("--set b: expected key=value"), std::string::npos);
+    // The name becomes <name>.foam in the case: no paths, no hidden file
+    for (const char* name : {"case.name=../up", "case.name=", "case.name=.hidden", "case.name=a b"}) {
+        EXPECT_NE(errorOf(loose, {name}).find("allowed a name of letters, digits, '-', '_' and '.'"),
+                  std::string::npos)
+            << name << ": " << errorOf(loose, {name});
+    }
     EXPECT_NE(errorOf(loose, {"pile_slope=0.1"})
                   .find("geometry.pile_slope = 0.1 is out of range: allowed 0 unless deposit = pile"),
               std::string::npos)

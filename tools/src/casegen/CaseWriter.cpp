@@ -257,6 +257,9 @@ std::map<std::string, std::string> caseFiles(const CaseSpec& s) {
                        "    \"(bottom|leftWall|rightWall)\" { type noSlip; }\n"
                        "    top { type slip; }\n")},
         {kSpecRecord, canonicalText(s)},
+        // The marker ParaView's OpenFOAM reader opens the case by (empty; it
+        // reads the decomposed case too, "Case Type: Decomposed Case")
+        {s.name + ".foam", ""},
     };
     if (s.turbulence.model != "laminar") addTurbulenceFields(s, files);
     return files;

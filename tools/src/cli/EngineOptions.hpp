@@ -1,4 +1,4 @@
-// The options that choose and steer an engine (core/Engine.hpp), shared by
+// The options that choose and steer an engine (run/Engine.hpp), shared by
 // `collapse run` and the campaigns so that a campaign goes to a cluster
 // with the same flags as a single run.
 #pragma once

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -129,11 +131,24 @@ const std::string& oneOf(const std::string& where, const std::string& key, const
     return value;
 }
 
+// A case name becomes a file name (<name>.foam): letters, digits, - _ . only.
+const std::string& caseName(const std::string& where, const std::string& value) {
+    const bool allowed = !value.empty() && value.front() != '.' &&
+                         std::all_of(value.begin(), value.end(), [](unsigned char ch) {
+                             return std::isalnum(ch) || ch == '-' || ch == '_' || ch == '.';
+                         });
+    if (!allowed) {
+        throw InputError(fmt::format("{}: {} = '{}': allowed a name of letters, digits, '-', '_' and "
+                                     "'.', not starting with '.'", where, kNameKey, value));
+    }
+    return value;
+}
+
 void assign(CaseSpec& spec, const std::string& where, const std::string& key,
             const std::string& value) {
     const std::string full = resolveKey(where, key);
     if (full == kNameKey) {
-        spec.name = value;
+        spec.name = caseName(where, value);
     } else if (full == kModelKey) {
         try {
             spec.responseTimeModel = closures::parseResponseTimeModel(value);

@@ -1,6 +1,6 @@
 // `collapse bench`: the cost of this solver against OpenFOAM's own
 // twoPhaseEulerFoam on the same mesh, initial column and physical time
-// (core/EulerCase.hpp), serially and on MPI ranks. Figures come from the
+// (casegen/TwoPhaseEulerFoamCase.hpp), serially and on MPI ranks. Figures come from the
 // runs themselves: steps and time steps from the solver log, wall time
 // around the solver (meshing excluded).
 #pragma once
