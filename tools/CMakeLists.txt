@@ -31,6 +31,7 @@ add_library(gc_pipeline STATIC
     src/studies/Benchmark.cpp
     src/studies/GridConvergence.cpp
     src/studies/Sensitivity.cpp
+    src/studies/TimeToSolution.cpp
     src/cli/Command.cpp
     src/cli/EngineOptions.cpp
     src/cli/Interrupt.cpp

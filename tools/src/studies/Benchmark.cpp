@@ -62,6 +62,7 @@ LogStatistics readSolverLog(const fs::path& log) {
             s.lastTime = std::stod(line.substr(7));
         } else if (line.rfind("deltaT = ", 0) == 0) {
             minDt = std::min(minDt, std::stod(line.substr(9)));
+            s.maxDeltaT = std::max(s.maxDeltaT, std::stod(line.substr(9)));
         }
     }
     s.minDeltaT = std::isfinite(minDt) ? minDt : 0;

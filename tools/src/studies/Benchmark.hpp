@@ -19,6 +19,7 @@ namespace gc {
 struct LogStatistics {
     int steps = 0;           // "Time = " lines
     double minDeltaT = 0;    // smallest "deltaT = ", 0 when none is printed
+    double maxDeltaT = 0;    // largest "deltaT = ", 0 when none is printed
     double lastTime = 0;     // simulated time reached
 };
 LogStatistics readSolverLog(const std::filesystem::path& log);
