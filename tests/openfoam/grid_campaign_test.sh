@@ -23,12 +23,5 @@ check "L(c=0.5) of the 6 mm row" "$(echo "$row" | awk -F'|' '{ gsub(/ /, "", $5)
 grep -q 'solid_beyond(x=0.065)[[:space:]]*$' "$diagnostics" || { head -3 "$diagnostics"; exit 1; }
 shed=$(awk '$1 == "0.66" { printf "%.1f", 100 * $NF }' "$diagnostics")
 check "shed share of the 6 mm row" "$(echo "$row" | awk -F'|' '{ gsub(/ /, "", $9); print $9 }')" near "$shed:0.01"
-grep -Eq '^\| L \(c = 0.5\) \[cm\] \| (monotone|oscillatory|diverging|unchanged) \|' "$out/grid-loose.md" \
-    || { cat "$out/grid-loose.md"; exit 1; }
-cp "$out/grid-loose.md" "$out.first.md"
-collapse "${args[@]}" > "$out.again.log" 2>&1
-for h in 0.012 0.006 0.004; do
-    grep -q "cell_size_$h: done already" "$out.again.log" || { cat "$out.again.log"; exit 1; }
-done
-cmp -s "$out/grid-loose.md" "$out.first.md" || { diff "$out.first.md" "$out/grid-loose.md"; exit 1; }
+check_study_page_and_rerun "$out/grid-loose.md" "cell_size_0.012 cell_size_0.006 cell_size_0.004" "${args[@]}"
 echo "grid campaign end to end and resumed: ok"

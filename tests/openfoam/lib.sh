@@ -131,3 +131,19 @@ max_grain_speed() {
         }
         END { printf "%.6g\n", sqrt(m) }' "$1/c" "$1/Us"
 }
+
+# A refinement study's page has an estimate row for L (c = 0.5), and the
+# same campaign command again redoes nothing and writes the same page.
+# Usage: check_study_page_and_rerun PAGE "RUN NAMES" collapse-args...
+check_study_page_and_rerun() {
+    local page=$1 runs=$2; shift 2
+    grep -Eq '^\| L \(c = 0.5\) \[cm\] \| (monotone|oscillatory|diverging|unchanged) \|' "$page" \
+        || { cat "$page"; return 1; }
+    cp "$page" "$page.first"
+    collapse "$@" > "$page.again.log" 2>&1
+    local run
+    for run in $runs; do
+        grep -q "$run: done already" "$page.again.log" || { cat "$page.again.log"; return 1; }
+    done
+    cmp -s "$page" "$page.first" || { diff "$page.first" "$page"; return 1; }
+}

@@ -34,12 +34,5 @@ fine=$(grep -c '^Time = ' "$out/runs/max_delta_t_0.001/log.solver")
 coarse=$(grep -c '^Time = ' "$out/runs/max_delta_t_0.004/log.solver")
 [ "$fine" -gt "$steps" ] && [ "$steps" -gt "$coarse" ] \
     || { echo "steps taken at 1, 2, 4 ms: $fine, $steps, $coarse"; exit 1; }
-grep -Eq '^\| L \(c = 0.5\) \[cm\] \| (monotone|oscillatory|diverging|unchanged) \|' "$out/timestep-loose.md" \
-    || { cat "$out/timestep-loose.md"; exit 1; }
-cp "$out/timestep-loose.md" "$out.first.md"
-collapse "${args[@]}" > "$out.again.log" 2>&1
-for s in 0.004 0.002 0.001; do
-    grep -q "max_delta_t_$s: done already" "$out.again.log" || { cat "$out.again.log"; exit 1; }
-done
-cmp -s "$out/timestep-loose.md" "$out.first.md" || { diff "$out.first.md" "$out/timestep-loose.md"; exit 1; }
+check_study_page_and_rerun "$out/timestep-loose.md" "max_delta_t_0.004 max_delta_t_0.002 max_delta_t_0.001" "${args[@]}"
 echo "time-step campaign end to end and resumed: ok"
