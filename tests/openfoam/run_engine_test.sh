@@ -9,7 +9,8 @@
 #     uninterrupted run;
 #  3. SIGINT stops it cleanly: exit status 130, the run back to pending;
 #  4. --ranks 2 decomposes and runs on 2 MPI ranks, with the serial H and L,
-#     and reconstructs the written times;
+#     and reconstructs the written times (none when the run ended before its
+#     first write, which is done, not failed);
 #  5. two drivers started together on one case never run two solvers.
 # Usage: run_engine_test.sh <case2-loose spec> <work dir>
 set -euo pipefail
@@ -89,6 +90,12 @@ for column in 'H(c=0.5)' 'L(c=0.5)'; do
     check "2 ranks $column [m]" "$(diagnostics_column "$work/ranks2" "$column")" \
         near "$(diagnostics_column "$work/a" "$column"):0.01"
 done
+
+# A multi-rank run that ends before its first write has nothing to
+# reconstruct, and is done
+generate_case "$1" "$work/unwritten" --set cell_size=0.005 --set time.end=0.05 --set write_interval=0.1
+collapse run "$work/unwritten" --ranks 2 > "$work/unwritten.out" 2>&1 || { cat "$work/unwritten.out"; exit 1; }
+grep -q "^status=done" "$work/unwritten/run-state" || { cat "$work/unwritten/run-state"; exit 1; }
 
 # 5. two drivers started together on one case: one runs it, the other
 #    leaves it alone, names the holder and exits with status 75

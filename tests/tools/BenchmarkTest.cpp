@@ -21,6 +21,21 @@ TEST(Benchmark, StepsAndTimeStepsFromTheLog) {
     EXPECT_DOUBLE_EQ(s.lastTime, 0.002);
 }
 
+TEST(Benchmark, OnlyTheSolversLinesCount) {
+    // blockMesh before the solver, reconstructPar after it (a multi-rank
+    // run), and a resumed solver appending to the same log
+    const fs::path log = fs::path(::testing::TempDir()) / "gc-bench-log-parts";
+    gc::writeFileAtomically(log,
+                            "Create time\nEnd\nTime = 0\nEnd\n"
+                            "Starting time loop\ndeltaT = 0.001\nTime = 0.001\ndeltaT = 0.001\nTime = 0.002\n"
+                            "End\nTime = 0.001\nTime = 0.002\nEnd\n"
+                            "Starting time loop\ndeltaT = 0.002\nTime = 0.004\nEnd\nTime = 0.004\n");
+    const auto s = gc::readSolverLog(log);
+    EXPECT_EQ(s.steps, 3);
+    EXPECT_DOUBLE_EQ(s.maxDeltaT, 0.002);
+    EXPECT_DOUBLE_EQ(s.lastTime, 0.004);
+}
+
 TEST(Benchmark, FiguresPerCoreAndPerSimulatedSecond) {
     gc::BenchResult r;
     r.ranks = 2;

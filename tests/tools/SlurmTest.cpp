@@ -71,7 +71,10 @@ TEST(Slurm, BatchScriptCarriesTheClusterSettings) {
     EXPECT_TRUE(contains(script, "#SBATCH --time=04:00:00\n"));
     EXPECT_TRUE(contains(script, "if [ ! -d processor3 ]; then step decomposePar -force; fi\n"));
     EXPECT_TRUE(contains(script, "step srun '/opt/gc/bin/granularTwoPhaseFoam' -parallel\n"));
-    EXPECT_TRUE(contains(script, "-parallel\nstep reconstructPar -newTimes\nfinish 0\n"));
+    EXPECT_TRUE(contains(script, "-parallel\nif find processor0 -mindepth 1 -maxdepth 1 -type d ! -name 0 "
+                                 "! -name constant ! -name '*.torn*' | grep -q .; then step reconstructPar "
+                                 "-newTimes; fi\nfinish 0\n"))
+        << script;
     // The set-up comes before anything that needs OpenFOAM.
     EXPECT_LT(script.find("module load openfoam/v1912"), script.find("blockMesh"));
 }

@@ -96,9 +96,11 @@ private:
 
     // The fields of a multi-rank run, gathered into the case's time
     // directories for ParaView and post-processing; the processor
-    // directories stay, for a resume.
+    // directories stay, for a resume. A run that ended before its first
+    // write has nothing to gather (reconstructPar would fail on it).
     bool reconstruct(const fs::path& c, const RunState& state) {
-        return options_.ranks <= 1 || runStep(c, reconstructCommand(), state);
+        return options_.ranks <= 1 || !hasWrittenTimes(c / "processor0") ||
+               runStep(c, reconstructCommand(), state);
     }
 
     void runOne(const fs::path& c) {

@@ -61,7 +61,10 @@ fi
         body += fmt::format("if [ ! -d processor{} ]; then step decomposePar -force; fi\n",
                             plan.ranks - 1);
         body += fmt::format("step srun {} -parallel\n", solver);
-        body += fmt::format("step {}\n", fmt::join(reconstructCommand(), " "));
+        // Nothing to reconstruct when the run ended before its first write
+        body += fmt::format("if find processor0 -mindepth 1 -maxdepth 1 -type d ! -name 0 ! -name constant "
+                            "! -name '*.torn*' | grep -q .; then step {}; fi\n",
+                            fmt::join(reconstructCommand(), " "));
     } else {
         body += fmt::format("step {}\n", solver);
     }

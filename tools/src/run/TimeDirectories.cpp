@@ -120,6 +120,11 @@ std::optional<std::string> latestProblem(const std::vector<fs::path>& roots, dou
 
 }  // namespace
 
+bool hasWrittenTimes(const fs::path& root) {
+    const auto times = timesOf(root);
+    return !times.empty() && times.rbegin()->first > 0;
+}
+
 bool isCompleteTime(const fs::path& timeDir, const fs::path& reference) {
     return !problemOf(timeDir, reference);
 }

@@ -17,6 +17,11 @@ namespace gc {
 // holds at its top level, and its uniform/time.
 bool isCompleteTime(const std::filesystem::path& timeDir, const std::filesystem::path& reference);
 
+// Whether `root` (a case or a processor directory) holds a written time
+// besides 0: a multi-rank run that ended before its first write has none
+// to reconstruct.
+bool hasWrittenTimes(const std::filesystem::path& root);
+
 // Sets aside, from the latest down, every written time (not 0) of the case
 // that is incomplete in the case directory or in any processor directory:
 // renamed in each of them to <time>.torn (or .torn2, ...), never deleted.

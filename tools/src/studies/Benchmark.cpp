@@ -56,7 +56,13 @@ LogStatistics readSolverLog(const fs::path& log) {
     std::ifstream is(log);
     LogStatistics s;
     double minDt = std::numeric_limits<double>::infinity();
+    // The solver's own lines only: after its "End" the log holds
+    // reconstructPar's "Time = " lines, until a resumed solver starts again
+    bool solver = true;
     for (std::string line; std::getline(is, line);) {
+        if (line == "End") solver = false;
+        if (line == "Starting time loop") solver = true;
+        if (!solver) continue;
         if (line.rfind("Time = ", 0) == 0) {
             ++s.steps;
             s.lastTime = std::stod(line.substr(7));
