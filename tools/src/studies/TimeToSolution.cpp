@@ -53,19 +53,17 @@ std::vector<SolutionResult> runTimeToSolution(const SolutionPlan& plan, std::ost
     options.ranks = plan.ranks;
     options.solver = plan.solver;
     options.progressSeconds = 60;
-    std::vector<RunSummary> summaries;
+    // Each run's outcome is read back from its run state below
     if (plan.sideBySide) {
         options.jobs = static_cast<int>(dirs.size());
-        summaries.push_back(runCases(dirs, options, progress, stop));
+        runCases(dirs, options, progress, stop);
     } else {
         options.jobs = 1;
         for (const auto& dir : dirs) {
             if (stop) break;
-            summaries.push_back(runCases({dir}, options, progress, stop));
+            runCases({dir}, options, progress, stop);
         }
     }
-    std::vector<std::string> failures;
-    for (const auto& s : summaries) failures.insert(failures.end(), s.failures.begin(), s.failures.end());
     std::vector<SolutionResult> results;
     for (std::size_t i = 0; i < dirs.size(); ++i) {
         const bool done = readRunState(dirs[i]).status == RunStatus::Done;
