@@ -25,4 +25,13 @@ if collapse campaign validate --out "$out" --experiments "$1" --cell-size 0.005 
     echo "a campaign folder made with another grid was reused"; exit 1
 fi
 grep -q "generated from other parameters" "$out.other.log" || { cat "$out.other.log"; exit 1; }
-echo "campaign end to end, resumed, and guarded: ok"
+# Each packing's end time is the campaign's to set (the long-run checks need runs past rest).
+short=$2/campaign-short
+rm -rf "$short"
+collapse campaign validate --out "$short" --experiments "$1" --cell-size 0.01 --dense-cell-size 0.01 \
+    --loose-end 0.3 --dense-end 0.4 > "$short.log" 2>&1 || { tail -30 "$short.log"; exit 1; }
+for run in case2-loose:0.3 case3-dense:0.4; do
+    grep -Eq "^endTime +${run#*:};" "$short/runs/${run%%:*}/system/controlDict" \
+        || { grep endTime "$short/runs/${run%%:*}/system/controlDict"; exit 1; }
+done
+echo "campaign end to end, resumed, guarded, with its own end times: ok"

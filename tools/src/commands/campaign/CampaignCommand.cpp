@@ -31,7 +31,14 @@ struct CampaignCase {
     std::string spec;     // file in the cases folder
     std::string packing;
     double cellSize;
+    double endTime;       // 0: the spec's (1.32 s loose, 12 s dense)
 };
+
+std::vector<std::string> overridesOf(const CampaignCase& c) {
+    std::vector<std::string> sets{fmt::format("mesh.cell_size={:.17g}", c.cellSize)};
+    if (c.endTime != 0) sets.push_back(fmt::format("time.end={:.17g}", c.endTime));
+    return sets;
+}
 
 std::string checksText(const std::vector<Check>& checks) {
     std::string text = fmt::format("{:<18} {:>10} {:>10} {:>10}  {}\n", "check", "run", "reference",
@@ -46,16 +53,20 @@ std::string checksText(const std::vector<Check>& checks) {
 int validateCampaign(const Args& args, Context& ctx) {
     const std::string usage =
         "collapse campaign validate --out DIR --experiments DIR [--cell-size M] "
-        "[--dense-cell-size M] [--jobs N] [--cases DIR] [--reference-data DIR]";
+        "[--dense-cell-size M] [--loose-end S] [--dense-end S] [--jobs N] [--cases DIR] [--reference-data DIR]";
     std::string out, experiments;
-    double looseCell = 0.002, denseCell = 0.002;
+    double looseCell = 0.002, denseCell = 0.002, looseEnd = 0, denseEnd = 0;
     CampaignOptions common;
     po::options_description desc("options");
     desc.add_options()
         ("out", po::value(&out)->required(), "campaign folder (runs/, validation-*.txt, report/); a rerun resumes it")
         ("experiments", po::value(&experiments)->required(), "folder of the digitized Rondon et al. (2011) files")
         ("cell-size", po::value(&looseCell)->default_value(looseCell, "0.002"), "grid of Case 2 [m]; the paper's is 0.001")
-        ("dense-cell-size", po::value(&denseCell)->default_value(denseCell, "0.002"), "grid of Case 3 [m]");
+        ("dense-cell-size", po::value(&denseCell)->default_value(denseCell, "0.002"), "grid of Case 3 [m]")
+        ("loose-end", po::value(&looseEnd)->default_value(looseEnd, "the spec's, 1.32"),
+         "end time of Case 2 [s]; past the experiment's rest (about 4 s) for the long-run checks")
+        ("dense-end", po::value(&denseEnd)->default_value(denseEnd, "the spec's, 12"),
+         "end time of Case 3 [s]; 20 for the long-run checks");
     addCampaignOptions(desc, common);
     const auto vm = parseOptions(desc, args, usage, ctx);
     if (!vm) return 0;
@@ -64,13 +75,12 @@ int validateCampaign(const Args& args, Context& ctx) {
     // Everything that can be wrong in the input is checked before any run starts.
     const auto paper = loadPaperValues(fs::path(common.referenceData) / "lee-huang-paper.csv");
     const auto measured = loadExperiments(experiments, fs::path(common.referenceData) / "rondon2011.ini");
-    const std::vector<CampaignCase> plan{{"case2-loose", "loose", looseCell},
-                                         {"case3-dense", "dense", denseCell}};
+    const std::vector<CampaignCase> plan{{"case2-loose", "loose", looseCell, looseEnd},
+                                         {"case3-dense", "dense", denseCell, denseEnd}};
     const CaseLock folder = lockCampaignFolder(out);
     std::vector<fs::path> runDirs;
     for (const auto& c : plan) {
-        const auto spec = readCaseSpec(fs::path(common.cases) / (c.spec + ".ini"),
-                                       {fmt::format("mesh.cell_size={:.17g}", c.cellSize)});
+        const auto spec = readCaseSpec(fs::path(common.cases) / (c.spec + ".ini"), overridesOf(c));
         runDirs.push_back(fs::path(out) / "runs" / c.spec);
         fs::create_directories(runDirs.back().parent_path());
         writeCase(spec, runDirs.back());
