@@ -14,6 +14,7 @@ add_library(gc_pipeline STATIC
     src/run/CaseLock.cpp
     src/run/Engine.cpp
     src/run/LocalEngine.cpp
+    src/run/ProgressBoard.cpp
     src/run/RunState.cpp
     src/run/Runner.cpp
     src/run/Slurm.cpp

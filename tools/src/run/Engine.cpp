@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -50,12 +51,24 @@ std::string RunOptions::defaultSolver() {
     return "granularTwoPhaseFoam";
 }
 
-std::string progressLine(const fs::path& caseDir) {
+RunProgress readProgress(const fs::path& caseDir) {
     const std::string log = readTail(caseDir / kSolverLog, 8192);
     const std::string control = readTail(caseDir / "system/controlDict", 1 << 16);
-    return fmt::format("t = {} / {} s, deltaT = {} s, ETA {} s", lastValueAfter(log, "\nTime = "),
-                       lastValueAfter(control, "\nendTime"), lastValueAfter(log, "\ndeltaT = "),
-                       lastValueAfter(log, "ETA = "));
+    return {lastValueAfter(log, "\nTime = "), lastValueAfter(control, "\nendTime"),
+            lastValueAfter(log, "\ndeltaT = "), lastValueAfter(log, "ETA = ")};
+}
+
+double RunProgress::fraction() const {
+    try {
+        return std::stod(time) / std::stod(endTime);
+    } catch (const std::exception&) {
+        return std::numeric_limits<double>::quiet_NaN();
+    }
+}
+
+std::string progressLine(const fs::path& caseDir) {
+    const RunProgress p = readProgress(caseDir);
+    return fmt::format("t = {} / {} s, deltaT = {} s, ETA {} s", p.time, p.endTime, p.deltaT, p.eta);
 }
 
 void writeDecomposeParDict(const fs::path& caseDir, int ranks) {

@@ -76,7 +76,14 @@ std::optional<std::string> settledBefore(const std::filesystem::path& caseDir, c
 std::string recordFailure(const std::filesystem::path& caseDir, RunState state,
                           const std::string& reason, RunSummary& summary);
 
-// "t = 0.41 / 1.32 s, deltaT = 0.0008 s, ETA 60 s" from a run's log and controlDict
+// Where a run is, from the tail of its log and its controlDict ("?" where not written yet).
+struct RunProgress {
+    std::string time, endTime, deltaT, eta;  // as the solver wrote them
+    double fraction() const;                 // time / endTime, NaN when either is unknown
+};
+RunProgress readProgress(const std::filesystem::path& caseDir);
+
+// "t = 0.41 / 1.32 s, deltaT = 0.0008 s, ETA 60 s"
 std::string progressLine(const std::filesystem::path& caseDir);
 
 }  // namespace gc

@@ -3,6 +3,7 @@
 #include "common/Errors.hpp"
 #include "common/Process.hpp"
 #include "common/Table.hpp"
+#include "run/ProgressBoard.hpp"
 #include "run/RunState.hpp"
 #include "run/TimeDirectories.hpp"
 
@@ -29,7 +30,7 @@ class Pool {
 public:
     Pool(const std::vector<fs::path>& cases, const RunOptions& o, std::ostream& out,
          const std::atomic<bool>& stop)
-        : cases_(cases), options_(o), out_(out), stop_(stop) {}
+        : cases_(cases), options_(o), board_(out, ProgressBoard::liveFor(out)), stop_(stop) {}
 
     RunSummary run() {
         std::vector<std::thread> workers;
@@ -40,11 +41,7 @@ public:
     }
 
 private:
-    void say(const std::string& line) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        fmt::print(out_, "[collapse run] {}\n", line);
-        out_.flush();
-    }
+    void say(const std::string& line) { board_.say(line); }
 
     bool next(fs::path& c) {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -181,7 +178,7 @@ private:
             std::map<fs::path, int> running;
             {
                 std::lock_guard<std::mutex> lock(mutex_);
-                if (finishedWorkers_ == std::max(1, options_.jobs)) return;
+                if (finishedWorkers_ == std::max(1, options_.jobs)) break;
                 running = running_;
             }
             if (stop_ && !forwarded) {
@@ -190,17 +187,18 @@ private:
             }
             const auto now = std::chrono::steady_clock::now();
             if (std::chrono::duration<double>(now - lastReport).count() >= options_.progressSeconds) {
-                for (const auto& [c, pid] : running) {
-                    say(fmt::format("{}: {}", c.filename().string(), progressLine(c)));
-                }
+                std::vector<std::pair<std::string, std::string>> rows;
+                for (const auto& [c, pid] : running) rows.emplace_back(c.filename().string(), c.string());
+                board_.show(rows);
                 lastReport = now;
             }
         }
+        board_.show({});
     }
 
     const std::vector<fs::path>& cases_;
     const RunOptions& options_;
-    std::ostream& out_;
+    ProgressBoard board_;
     const std::atomic<bool>& stop_;
     std::mutex mutex_;
     std::size_t nextCase_ = 0;

@@ -3,6 +3,7 @@
 #include "common/Errors.hpp"
 #include "common/Process.hpp"
 #include "common/Table.hpp"
+#include "run/ProgressBoard.hpp"
 #include "run/RunState.hpp"
 #include "run/Slurm.hpp"
 #include "run/TimeDirectories.hpp"
@@ -28,7 +29,7 @@ class SlurmCampaign {
 public:
     SlurmCampaign(const std::vector<fs::path>& cases, const RunOptions& o, std::ostream& out,
                   const std::atomic<bool>& stop)
-        : options_(o), out_(out), stop_(stop) {
+        : options_(o), board_(out, ProgressBoard::liveFor(out)), stop_(stop) {
         for (const auto& c : cases) cases_.push_back(fs::absolute(c).lexically_normal());
     }
 
@@ -62,10 +63,7 @@ public:
 private:
     static std::string name(const fs::path& c) { return c.filename().string(); }
 
-    void say(const std::string& line) {
-        fmt::print(out_, "[collapse run] {}\n", line);
-        out_.flush();
-    }
+    void say(const std::string& line) { board_.say(line); }
 
     // Counts what needs nothing; records the tasks to follow. True: submit it.
     bool classify(const fs::path& c) {
@@ -192,6 +190,7 @@ private:
         while (!followed_.empty()) {
             if (stop_) {
                 summary_.interrupted += static_cast<int>(followed_.size());
+                board_.show({});
                 say(fmt::format("stopped following; the jobs stay queued (scancel {} stops them); "
                                 "the same command again follows them",
                                 fmt::join(jobsFollowed(), " ")));
@@ -217,6 +216,7 @@ private:
             }
             sleepWhileRunning(options_.slurm.pollSeconds);
         }
+        board_.show({});
     }
 
     std::set<std::string> jobsFollowed() const {
@@ -234,12 +234,14 @@ private:
     }
 
     void report(const std::map<std::string, std::string>& queue) {
+        std::vector<std::pair<std::string, std::string>> rows;
         for (const auto& [c, task] : followed_) {
             const auto q = queue.find(task);
             if (q != queue.end() && queuedRunStatus(q->second) == RunStatus::Running) {
-                say(fmt::format("{}: {}", name(c), progressLine(c)));
+                rows.emplace_back(name(c), c.string());
             }
         }
+        board_.show(rows);
     }
 
     void sleepWhileRunning(double seconds) {
@@ -251,7 +253,7 @@ private:
 
     std::vector<fs::path> cases_;
     const RunOptions& options_;
-    std::ostream& out_;
+    ProgressBoard board_;
     const std::atomic<bool>& stop_;
     std::map<fs::path, std::string> followed_;  // case -> array task
     std::set<fs::path> resubmitted_;            // lost once in this call already
