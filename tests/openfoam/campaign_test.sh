@@ -14,6 +14,20 @@ for f in report/report.html report/report.md validation-case2-loose.txt validati
     [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
 done
 grep -q "paper_L@0.66" "$out/validation-case2-loose.txt" || { cat "$out/validation-case2-loose.txt"; exit 1; }
+# The HDF5 files as a user reads them: h5py against the schema, then the
+# schema page's plotting example run as it is written there.
+python=${GC_PYTHON:-/usr/bin/python3}
+here=$(cd "$(dirname "$0")" && pwd)
+for name in case2-loose case3-dense; do
+    "$python" "$here/../tools/hdf5_schema_check.py" "$out/runs/$name/results.h5"
+done
+example=$2/hdf5-example
+rm -rf "$example" && mkdir -p "$example/runs/case2-2mm"
+ln -s "$out/runs/case2-loose/results.h5" "$example/runs/case2-2mm/results.h5"
+awk '/^```python/ { block = ""; inside = 1; next } /^```/ { inside = 0 } inside { block = block $0 "\n" }
+     END { printf "%s", block }' "$here/../../docs/hdf5-schema.md" > "$example/plot.py"
+(cd "$example" && MPLBACKEND=Agg "$python" plot.py) || { cat "$example/plot.py"; exit 1; }
+[ "$(stat -c %s "$example/runout.png")" -gt 10000 ] || { echo "the schema's example drew no figure"; exit 1; }
 size=$(stat -c %s "$out/runs/case2-loose/log.solver")
 collapse campaign validate --out "$out" --experiments "$1" --cell-size 0.01 --dense-cell-size 0.01 \
     > "$out.again.log" 2>&1

@@ -27,6 +27,12 @@ TEST(Extraction, RoundTripThroughHdf5) {
     EXPECT_EQ(h5.readStringAttribute("/", "openfoam_build"), "OPENFOAM=1912");
     EXPECT_DOUBLE_EQ(h5.readNumberAttribute("/", "time_steps"), 2);
     EXPECT_FALSE(h5.readStringAttribute("/", "git_revision").empty());
+    EXPECT_EQ(h5.readStringAttribute("/diagnostics/time", "units"), "s");
+    EXPECT_EQ(h5.readStringAttribute("/diagnostics/L(c=0.5)", "units"), "m");
+    EXPECT_EQ(h5.readStringAttribute("/diagnostics/pd_bed(x=0.02)", "units"), "Pa");
+    EXPECT_EQ(h5.readStringAttribute("/diagnostics/c_max", "units"), "1");
+    EXPECT_EQ(h5.readStringAttribute("/diagnostics/solid_mass", "units"), "kg/m");
+    EXPECT_EQ(h5.readStringAttribute("/profiles/c0.5/h", "units"), "m");
 }
 
 TEST(Extraction, H5dumpReadsTheFile) {

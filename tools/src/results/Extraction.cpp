@@ -59,11 +59,23 @@ void writeRunInfo(Hdf5File& h5, const fs::path& caseDir) {
     h5.writeAttribute("/", "cells", cells == "unknown" ? 0.0 : std::stod(cells));
 }
 
+// The SI unit of a collapseDiagnostics column, by its name ("1": a fraction).
+std::string unitOf(const std::string& column) {
+    const auto starts = [&](const char* prefix) { return column.rfind(prefix, 0) == 0; };
+    if (column == "time") return "s";
+    if (starts("H(") || starts("L(")) return "m";
+    if (starts("pd_")) return "Pa";
+    if (column == "solid_mass") return "kg/m";
+    return "1";  // c_max, solid_beyond(x=...)
+}
+
 void writeDiagnostics(Hdf5File& h5, const RunResults& r) {
     for (std::size_t i = 0; i < r.columns.size(); ++i) {
         std::vector<double> column;
         for (const auto& row : r.rows) column.push_back(row[i]);
-        h5.writeVector("/diagnostics/" + (i == 0 ? std::string("time") : r.columns[i]), column);
+        const std::string name = i == 0 ? std::string("time") : r.columns[i];
+        h5.writeVector("/diagnostics/" + name, column);
+        h5.writeAttribute("/diagnostics/" + name, "units", unitOf(name));
     }
 }
 
@@ -84,6 +96,8 @@ void writeProfiles(Hdf5File& h5, const RunResults& r) {
         h5.writeVector(group + "/time", times);
         h5.writeVector(group + "/x", x);
         h5.writeMatrix(group + "/h", h);
+        h5.writeAttribute(group + "/time", "units", "s");
+        for (const char* metres : {"/x", "/h"}) h5.writeAttribute(group + metres, "units", "m");
     }
 }
 
