@@ -189,7 +189,7 @@ std::string fvSolution(const CaseSpec& s) {
         "    nNonOrthogonalCorrectors 0;\n    momentumPredictor   {};\n"
         "    consistent          {};\n"
         "    p_rghRefPoint       {};\n    p_rghRefValue       0;\n}}\n",
-        static_cast<int>(s.time.outerCorrectors), predictor, predictor,
+        s.time.outerCorrectors, predictor, predictor,
         pressureReferencePoint(s));
 }
 
@@ -213,7 +213,7 @@ std::string granularProperties(const CaseSpec& s) {
         "    {}Coeffs {{ n {:.10g}; a_E {:.10g}; b_E {:.10g}; c_m {:.10g}; }}\n}}\n\n"
         "fluidTurbulence\n{{\n    type    {};\n    {}Coeffs {{ tauC {:.10g}; }}\n}}\n\n"
         "DSmall      {:.10g};\nnuMax       {:.10g};\ncGap        {:.10g};\ncResidual   {:.10g};\n"
-        "packingCompression      {:.10g};\npackingCompressionCells {:.10g};\n",
+        "packingCompression      {:.10g};\npackingCompressionCells {};\n",
         s.material.rhoF, s.material.nuF, s.material.rhoS, s.material.d, m.a, m.b, m.I0, m.eta1,
         m.eta2, m.c0, m.cc, m.crcp, m.K, m.chi, m.Ce3, m.sigmaC, type, type, m.tauP.n, m.tauP.aE,
         m.tauP.bE, m.tauP.cm, s.turbulence.model, s.turbulence.model, s.turbulence.tauC,

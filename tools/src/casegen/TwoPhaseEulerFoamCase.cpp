@@ -96,7 +96,7 @@ std::string fvSolution(const CaseSpec& s) {
         "PIMPLE\n{{\n    nOuterCorrectors {};\n    nCorrectors 1;\n    nNonOrthogonalCorrectors 0;\n"
         "    pRefPoint {};\n    pRefValue 1e5;\n}}\n\n"
         "relaxationFactors {{ equations {{ \".*\" 1; }} }}\n",
-        static_cast<int>(s.time.outerCorrectors), pressureReferencePoint(s));
+        s.time.outerCorrectors, pressureReferencePoint(s));
 }
 
 std::string setFieldsDict(const CaseSpec& s) {

@@ -11,70 +11,121 @@
 #include <cctype>
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <sstream>
+#include <variant>
 
 namespace gc {
 
 namespace {
 
+// Every numeric key in one table: its name, the field it sets, its kind and
+// its allowed range. The ranges of the material and model keys are the
+// closures' own (closures::validate, shared with the solver); a range that
+// involves other keys is checked once all keys are read.
+enum class Kind { Real, Count, Switch };  // Count: whole >= 1; Switch: 0 or 1
+
+using Field = std::variant<double*, int*>;
+using Range = std::function<std::optional<std::string>(const CaseSpec&, double)>;  // "allowed ..." if out
+
 struct NumericKey {
     const char* name;  // "section.key"
-    std::function<double&(CaseSpec&)> field;
+    std::function<Field(CaseSpec&)> field;
+    Range range;       // empty: checked by closures::validate
+    Kind kind = Kind::Real;
 };
+
+Range when(std::function<bool(const CaseSpec&, double)> ok, std::string allowed) {
+    return [ok = std::move(ok), allowed = std::move(allowed)](const CaseSpec& s, double v) {
+        return ok(s, v) ? std::nullopt : std::optional<std::string>(allowed);
+    };
+}
+Range positive() { return when([](const CaseSpec&, double v) { return v > 0; }, "> 0"); }
+Range fraction(const std::string& name) {
+    return when([](const CaseSpec&, double v) { return v > 0 && v <= 1; }, "0 < " + name + " <= 1");
+}
+
+#define GC_FIELD(member) [](CaseSpec& s) -> Field { return &s.member; }
 
 const std::vector<NumericKey>& numericKeys() {
     static const std::vector<NumericKey> keys = {
-        {"material.rho_f", [](CaseSpec& s) -> double& { return s.material.rhoF; }},
-        {"material.nu_f", [](CaseSpec& s) -> double& { return s.material.nuF; }},
-        {"material.rho_s", [](CaseSpec& s) -> double& { return s.material.rhoS; }},
-        {"material.d", [](CaseSpec& s) -> double& { return s.material.d; }},
-        {"material.g", [](CaseSpec& s) -> double& { return s.material.g; }},
-        {"model.a", [](CaseSpec& s) -> double& { return s.model.a; }},
-        {"model.b", [](CaseSpec& s) -> double& { return s.model.b; }},
-        {"model.I_o", [](CaseSpec& s) -> double& { return s.model.I0; }},
-        {"model.eta_1", [](CaseSpec& s) -> double& { return s.model.eta1; }},
-        {"model.eta_2", [](CaseSpec& s) -> double& { return s.model.eta2; }},
-        {"model.c_o", [](CaseSpec& s) -> double& { return s.model.c0; }},
-        {"model.c_c", [](CaseSpec& s) -> double& { return s.model.cc; }},
-        {"model.c_rcp", [](CaseSpec& s) -> double& { return s.model.crcp; }},
-        {"model.K", [](CaseSpec& s) -> double& { return s.model.K; }},
-        {"model.chi", [](CaseSpec& s) -> double& { return s.model.chi; }},
-        {"model.C_e3", [](CaseSpec& s) -> double& { return s.model.Ce3; }},
-        {"model.sigma_c", [](CaseSpec& s) -> double& { return s.model.sigmaC; }},
-        {"tau_p.n", [](CaseSpec& s) -> double& { return s.model.tauP.n; }},
-        {"tau_p.a_E", [](CaseSpec& s) -> double& { return s.model.tauP.aE; }},
-        {"tau_p.b_E", [](CaseSpec& s) -> double& { return s.model.tauP.bE; }},
-        {"tau_p.c_m", [](CaseSpec& s) -> double& { return s.model.tauP.cm; }},
-        {"geometry.tank_length", [](CaseSpec& s) -> double& { return s.geometry.tankLength; }},
-        {"geometry.tank_height", [](CaseSpec& s) -> double& { return s.geometry.tankHeight; }},
-        {"geometry.column_width", [](CaseSpec& s) -> double& { return s.geometry.columnWidth; }},
-        {"geometry.column_height", [](CaseSpec& s) -> double& { return s.geometry.columnHeight; }},
-        {"geometry.c_i", [](CaseSpec& s) -> double& { return s.geometry.ci; }},
-        {"geometry.pile_slope", [](CaseSpec& s) -> double& { return s.geometry.pileSlope; }},
-        {"mesh.cell_size", [](CaseSpec& s) -> double& { return s.cellSize; }},
-        {"time.end", [](CaseSpec& s) -> double& { return s.time.end; }},
-        {"time.write_interval", [](CaseSpec& s) -> double& { return s.time.writeInterval; }},
-        {"time.diagnostics_interval", [](CaseSpec& s) -> double& { return s.time.diagnosticsInterval; }},
-        {"time.max_co", [](CaseSpec& s) -> double& { return s.time.maxCo; }},
-        {"time.max_co_dense", [](CaseSpec& s) -> double& { return s.time.maxCoDense; }},
-        {"time.max_delta_c", [](CaseSpec& s) -> double& { return s.time.maxDeltaC; }},
-        {"time.max_delta_t", [](CaseSpec& s) -> double& { return s.time.maxDeltaT; }},
-        {"time.min_delta_t", [](CaseSpec& s) -> double& { return s.time.minDeltaT; }},
-        {"time.outer_correctors", [](CaseSpec& s) -> double& { return s.time.outerCorrectors; }},
-        {"time.mixture_predictor", [](CaseSpec& s) -> double& { return s.time.mixturePredictor; }},
-        {"regularisation.DSmall", [](CaseSpec& s) -> double& { return s.regularisation.DSmall; }},
-        {"regularisation.nuMax", [](CaseSpec& s) -> double& { return s.regularisation.nuMax; }},
-        {"regularisation.cGap", [](CaseSpec& s) -> double& { return s.regularisation.cGap; }},
-        {"regularisation.cResidual", [](CaseSpec& s) -> double& { return s.regularisation.cResidual; }},
-        {"regularisation.packingCompression",
-         [](CaseSpec& s) -> double& { return s.regularisation.packingCompression; }},
-        {"regularisation.packingCompressionCells",
-         [](CaseSpec& s) -> double& { return s.regularisation.packingCompressionCells; }},
-        {"turbulence.tau_c", [](CaseSpec& s) -> double& { return s.turbulence.tauC; }},
-        {"turbulence.k", [](CaseSpec& s) -> double& { return s.turbulence.k0; }},
-        {"turbulence.epsilon", [](CaseSpec& s) -> double& { return s.turbulence.epsilon0; }},
+        {"material.rho_f", GC_FIELD(material.rhoF), {}},
+        {"material.nu_f", GC_FIELD(material.nuF), {}},
+        {"material.rho_s", GC_FIELD(material.rhoS), {}},
+        {"material.d", GC_FIELD(material.d), {}},
+        {"material.g", GC_FIELD(material.g), {}},
+        {"model.a", GC_FIELD(model.a), {}},
+        {"model.b", GC_FIELD(model.b), {}},
+        {"model.I_o", GC_FIELD(model.I0), {}},
+        {"model.eta_1", GC_FIELD(model.eta1), {}},
+        {"model.eta_2", GC_FIELD(model.eta2), {}},
+        {"model.c_o", GC_FIELD(model.c0), {}},
+        {"model.c_c", GC_FIELD(model.cc), {}},
+        {"model.c_rcp", GC_FIELD(model.crcp), {}},
+        {"model.K", GC_FIELD(model.K), {}},
+        {"model.chi", GC_FIELD(model.chi), {}},
+        {"model.C_e3", GC_FIELD(model.Ce3), {}},
+        {"model.sigma_c", GC_FIELD(model.sigmaC), {}},
+        {"tau_p.n", GC_FIELD(model.tauP.n), {}},
+        {"tau_p.a_E", GC_FIELD(model.tauP.aE), {}},
+        {"tau_p.b_E", GC_FIELD(model.tauP.bE), {}},
+        {"tau_p.c_m", GC_FIELD(model.tauP.cm), {}},
+        {"geometry.tank_length", GC_FIELD(geometry.tankLength), positive()},
+        {"geometry.tank_height", GC_FIELD(geometry.tankHeight), positive()},
+        {"geometry.column_width", GC_FIELD(geometry.columnWidth),
+         when([](const CaseSpec& s, double v) { return v > 0 && v < s.geometry.tankLength; },
+              "0 < width < tank_length")},
+        {"geometry.column_height", GC_FIELD(geometry.columnHeight),
+         when([](const CaseSpec& s, double v) { return v > 0 && v < s.geometry.tankHeight; },
+              "0 < height < tank_height")},
+        {"geometry.c_i", GC_FIELD(geometry.ci),
+         [](const CaseSpec& s, double v) -> std::optional<std::string> {
+             if (v > 0 && v < s.model.cc) return std::nullopt;
+             return fmt::format("0 < c_i < c_c ({:g})", s.model.cc);
+         }},
+        {"geometry.pile_slope", GC_FIELD(geometry.pileSlope),
+         [](const CaseSpec& s, double v) -> std::optional<std::string> {
+             if (s.geometry.deposit == "pile") return v >= 0 ? std::nullopt : std::optional<std::string>(">= 0");
+             return v == 0 ? std::nullopt : std::optional<std::string>("0 unless deposit = pile");
+         }},
+        {"mesh.cell_size", GC_FIELD(cellSize),
+         when([](const CaseSpec& s, double v) {
+                  return v > 0 && isMultiple(s.geometry.tankLength, v) && isMultiple(s.geometry.tankHeight, v);
+              },
+              "> 0, dividing tank_length and tank_height")},
+        {"time.end", GC_FIELD(time.end), positive()},
+        {"time.write_interval", GC_FIELD(time.writeInterval), positive()},
+        {"time.diagnostics_interval", GC_FIELD(time.diagnosticsInterval), positive()},
+        {"time.max_co", GC_FIELD(time.maxCo), fraction("max_co")},
+        {"time.max_co_dense", GC_FIELD(time.maxCoDense), fraction("max_co_dense")},
+        {"time.max_delta_c", GC_FIELD(time.maxDeltaC), fraction("max_delta_c")},
+        {"time.max_delta_t", GC_FIELD(time.maxDeltaT),
+         when([](const CaseSpec& s, double v) { return v > s.time.minDeltaT && s.time.minDeltaT > 0; },
+              "> min_delta_t > 0")},
+        {"time.min_delta_t", GC_FIELD(time.minDeltaT), positive()},
+        {"time.outer_correctors", GC_FIELD(time.outerCorrectors), {}, Kind::Count},
+        {"time.mixture_predictor", GC_FIELD(time.mixturePredictor), {}, Kind::Switch},
+        {"regularisation.DSmall", GC_FIELD(regularisation.DSmall), positive()},
+        {"regularisation.nuMax", GC_FIELD(regularisation.nuMax), positive()},
+        {"regularisation.cGap", GC_FIELD(regularisation.cGap),
+         when([](const CaseSpec& s, double v) { return v > 0 && v < s.model.cc; }, "0 < cGap < c_c")},
+        {"regularisation.cResidual", GC_FIELD(regularisation.cResidual),
+         when([](const CaseSpec&, double v) { return v > 0 && v < 1e-2; }, "0 < cResidual < 0.01")},
+        {"regularisation.packingCompression", GC_FIELD(regularisation.packingCompression),
+         when([](const CaseSpec&, double v) { return v >= 0; }, ">= 0")},
+        {"regularisation.packingCompressionCells", GC_FIELD(regularisation.packingCompressionCells), {},
+         Kind::Count},
+        {"turbulence.tau_c", GC_FIELD(turbulence.tauC), positive()},
+        {"turbulence.k", GC_FIELD(turbulence.k0), positive()},
+        {"turbulence.epsilon", GC_FIELD(turbulence.epsilon0), positive()},
     };
     return keys;
+}
+
+#undef GC_FIELD
+
+double valueOf(const Field& f) {
+    return std::visit([](auto* p) { return static_cast<double>(*p); }, f);
 }
 
 // Keys that are not numbers.
@@ -144,6 +195,25 @@ const std::string& caseName(const std::string& where, const std::string& value) 
     return value;
 }
 
+void require(bool ok, const std::string& where, const std::string& key, double value,
+             const std::string& allowed) {
+    if (!ok) {
+        throw InputError(
+            fmt::format("{}: {} = {:g} is out of range: allowed {}", where, key, value, allowed));
+    }
+}
+
+// Counts and switches are whole numbers: checked as they are read.
+void setNumber(const NumericKey& k, const Field& f, const std::string& where, double v) {
+    if (k.kind == Kind::Count) require(v >= 1 && v == std::floor(v), where, k.name, v, "a whole number >= 1");
+    if (k.kind == Kind::Switch) require(v == 0 || v == 1, where, k.name, v, "0 or 1");
+    if (const auto* real = std::get_if<double*>(&f)) {
+        **real = v;
+    } else {
+        *std::get<int*>(f) = static_cast<int>(v);
+    }
+}
+
 void assign(CaseSpec& spec, const std::string& where, const std::string& key,
             const std::string& value) {
     const std::string full = resolveKey(where, key);
@@ -163,22 +233,9 @@ void assign(CaseSpec& spec, const std::string& where, const std::string& key,
         spec.bedProbes = parseList(where, full, value);
     } else {
         for (const auto& k : numericKeys()) {
-            if (full == k.name) k.field(spec) = parseDouble(where, full, value);
+            if (full == k.name) setNumber(k, k.field(spec), where, parseDouble(where, full, value));
         }
     }
-}
-
-void require(bool ok, const std::string& where, const std::string& key, double value,
-             const std::string& allowed) {
-    if (!ok) {
-        throw InputError(
-            fmt::format("{}: {} = {:g} is out of range: allowed {}", where, key, value, allowed));
-    }
-}
-
-// A count given as a number: outer correctors, cells of reach
-void requireCount(double value, const std::string& where, const std::string& key) {
-    require(value >= 1 && value == std::floor(value), where, key, value, "a whole number >= 1");
 }
 
 void validate(const CaseSpec& s, const std::string& where) {
@@ -188,48 +245,14 @@ void validate(const CaseSpec& s, const std::string& where) {
     } catch (const closures::ParameterError& e) {
         throw InputError(fmt::format("{}: {}", where, e.what()));
     }
-    const auto& g = s.geometry;
-    require(g.ci > 0 && g.ci < s.model.cc, where, "geometry.c_i", g.ci,
-            fmt::format("0 < c_i < c_c ({:g})", s.model.cc));
-    require(g.tankLength > 0, where, "geometry.tank_length", g.tankLength, "> 0");
-    require(g.tankHeight > 0, where, "geometry.tank_height", g.tankHeight, "> 0");
-    require(g.columnWidth > 0 && g.columnWidth < g.tankLength, where, "geometry.column_width",
-            g.columnWidth, "0 < width < tank_length");
-    require(g.columnHeight > 0 && g.columnHeight < g.tankHeight, where, "geometry.column_height",
-            g.columnHeight, "0 < height < tank_height");
-    require(g.deposit == "pile" ? g.pileSlope >= 0 : g.pileSlope == 0, where, "geometry.pile_slope",
-            g.pileSlope, g.deposit == "pile" ? ">= 0" : "0 unless deposit = pile");
-    require(s.cellSize > 0 && isMultiple(g.tankLength, s.cellSize) && isMultiple(g.tankHeight, s.cellSize),
-            where, "mesh.cell_size", s.cellSize, "> 0, dividing tank_length and tank_height");
-    const auto& t = s.time;
-    require(t.end > 0, where, "time.end", t.end, "> 0");
-    require(t.writeInterval > 0, where, "time.write_interval", t.writeInterval, "> 0");
-    require(t.diagnosticsInterval > 0, where, "time.diagnostics_interval", t.diagnosticsInterval, "> 0");
-    require(t.maxCo > 0 && t.maxCo <= 1, where, "time.max_co", t.maxCo, "0 < max_co <= 1");
-    require(t.maxCoDense > 0 && t.maxCoDense <= 1, where, "time.max_co_dense", t.maxCoDense,
-            "0 < max_co_dense <= 1");
-    require(t.maxDeltaC > 0 && t.maxDeltaC <= 1, where, "time.max_delta_c", t.maxDeltaC,
-            "0 < max_delta_c <= 1");
-    require(t.maxDeltaT > t.minDeltaT && t.minDeltaT > 0, where, "time.max_delta_t", t.maxDeltaT,
-            "> min_delta_t > 0");
-    requireCount(t.outerCorrectors, where, "time.outer_correctors");
-    require(t.mixturePredictor == 0 || t.mixturePredictor == 1, where, "time.mixture_predictor",
-            t.mixturePredictor, "0 or 1");
-    const auto& r = s.regularisation;
-    require(r.DSmall > 0, where, "regularisation.DSmall", r.DSmall, "> 0");
-    require(r.nuMax > 0, where, "regularisation.nuMax", r.nuMax, "> 0");
-    require(r.cGap > 0 && r.cGap < s.model.cc, where, "regularisation.cGap", r.cGap, "0 < cGap < c_c");
-    require(r.cResidual > 0 && r.cResidual < 1e-2, where, "regularisation.cResidual", r.cResidual,
-            "0 < cResidual < 0.01");
-    require(r.packingCompression >= 0, where, "regularisation.packingCompression",
-            r.packingCompression, ">= 0");
-    requireCount(r.packingCompressionCells, where, "regularisation.packingCompressionCells");
-    const auto& tu = s.turbulence;
-    require(tu.tauC > 0, where, "turbulence.tau_c", tu.tauC, "> 0");
-    require(tu.k0 > 0, where, "turbulence.k", tu.k0, "> 0");
-    require(tu.epsilon0 > 0, where, "turbulence.epsilon", tu.epsilon0, "> 0");
+    CaseSpec copy = s;
+    for (const auto& k : numericKeys()) {
+        if (!k.range) continue;
+        const double v = valueOf(k.field(copy));
+        if (const auto allowed = k.range(s, v)) require(false, where, k.name, v, *allowed);
+    }
     for (double x : s.bedProbes) {
-        require(x > 0 && x < g.tankLength, where, "probes.bed", x, "inside (0, tank_length)");
+        require(x > 0 && x < s.geometry.tankLength, where, "probes.bed", x, "inside (0, tank_length)");
     }
 }
 
@@ -268,7 +291,7 @@ std::string canonicalText(const CaseSpec& spec) {
                                    spec.name, kModelKey, closures::toString(spec.responseTimeModel),
                                    kProbesKey, fmt::join(spec.bedProbes, " "), kTurbulenceKey,
                                    spec.turbulence.model, kDepositKey, spec.geometry.deposit);
-    for (const auto& k : numericKeys()) text += fmt::format("{} = {:.17g}\n", k.name, k.field(copy));
+    for (const auto& k : numericKeys()) text += fmt::format("{} = {:.17g}\n", k.name, valueOf(k.field(copy)));
     return text;
 }
 

@@ -42,8 +42,8 @@ struct CaseSpec {
         double maxDeltaC = 5e-4;  // largest change of c in a step where c > c_o
         double maxDeltaT = 1e-3;
         double minDeltaT = 1e-8;
-        double outerCorrectors = 3;
-        double mixturePredictor = 1;  // 1: mixture predictor + SIMPLEC, 0: neither
+        int outerCorrectors = 3;
+        int mixturePredictor = 1;  // 1: mixture predictor + SIMPLEC, 0: neither
     } time;
     struct Regularisation {
         double DSmall = 1e-6;
@@ -51,7 +51,7 @@ struct CaseSpec {
         double cGap = 1e-3;
         double cResidual = 1e-6;
         double packingCompression = 0.0;     // C of the face-zone compression; 0: off
-        double packingCompressionCells = 4;  // its reach beyond a packed cell
+        int packingCompressionCells = 4;     // its reach beyond a packed cell
     } regularisation;
     std::vector<double> bedProbes{0.02, 0.05, 0.075, 0.1, 0.15};
     struct Turbulence {
