@@ -11,6 +11,8 @@
 #  4. --ranks 2 decomposes and runs on 2 MPI ranks, with the serial H and L,
 #     and reconstructs the written times (none when the run ended before its
 #     first write, which is done, not failed);
+#     one rank killed with kill -9 ends the run as failed at once (not
+#     hung), with the log tail, and --retry-failed resumes it;
 #  5. two drivers started together on one case never run two solvers.
 # Usage: run_engine_test.sh <case2-loose spec> <work dir>
 set -euo pipefail
@@ -96,6 +98,36 @@ done
 generate_case "$1" "$work/unwritten" --set cell_size=0.005 --set time.end=0.05 --set write_interval=0.1
 collapse run "$work/unwritten" --ranks 2 > "$work/unwritten.out" 2>&1 || { cat "$work/unwritten.out"; exit 1; }
 grep -q "^status=done" "$work/unwritten/run-state" || { cat "$work/unwritten/run-state"; exit 1; }
+
+# One rank dies: the run fails at once, and --retry-failed resumes it
+generate_case "$1" "$work/rankdies" "${long[@]}"
+collapse run "$work/rankdies" --ranks 2 --progress 100 > "$work/rankdies.out" 2>&1 & driver=$!
+for _ in $(seq 1 1200); do
+    grep -q "^Time = 0.25" "$work/rankdies/log.solver" 2>/dev/null && break
+    sleep 0.1
+done
+ranks=$(for p in $(pgrep -f "granularTwoPhaseFoam -parallel"); do  # the ranks, not mpirun
+            [ "$(readlink "/proc/$p/cwd")" = "$(realpath "$work/rankdies")" ] \
+                && [ "$(cat "/proc/$p/comm")" != mpirun ] && echo "$p"; done)
+[ "$(echo "$ranks" | wc -w)" = 2 ] || { echo "not two ranks running: $ranks"; exit 1; }
+kill -9 "$(echo "$ranks" | tail -1)"
+killed_at=$SECONDS
+status=0
+wait $driver || status=$?
+check "exit status after a rank died" "$status" near "1:0"
+check "seconds from the kill to the end of the run" "$((SECONDS - killed_at))" lt 30
+grep -q "rankdies: FAILED: .*killed by signal 9" "$work/rankdies.out" && grep -q "tail of .*log.solver" "$work/rankdies.out" \
+    || { echo "no failure report with the log tail:"; cat "$work/rankdies.out"; exit 1; }
+grep -q "^status=failed" "$work/rankdies/run-state" || { cat "$work/rankdies/run-state"; exit 1; }
+collapse run "$work/rankdies" --ranks 2 --retry-failed > "$work/rankdies.retry.out" 2>&1 \
+    || { cat "$work/rankdies.retry.out"; exit 1; }
+grep -q "^status=done" "$work/rankdies/run-state" || { cat "$work/rankdies/run-state"; exit 1; }
+first=$(awk '/Starting time loop/ { n++; next } n == 2 && /^Time = / { print $3; exit }' "$work/rankdies/log.solver")
+check "first time of the retry [s] (resumed, not restarted)" "$first" gt 0.1
+for column in 'H(c=0.5)' 'L(c=0.5)'; do
+    check "retried $column [m]" "$(diagnostics_column "$work/rankdies" "$column")" \
+        near "$(diagnostics_column "$work/whole" "$column"):0.01"
+done
 
 # 5. two drivers started together on one case: one runs it, the other
 #    leaves it alone, names the holder and exits with status 75

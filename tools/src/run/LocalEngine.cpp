@@ -165,8 +165,17 @@ private:
             std::lock_guard<std::mutex> lock(mutex_);
             ++summary_.done;
         } else {
-            fail(c, state, fmt::format("{} exited with status {}", options_.solver, exitCode));
+            fail(c, state, exitReport(exitCode));
         }
+    }
+
+    // mpirun and the shell report a process killed by signal N as 128 + N.
+    std::string exitReport(int exitCode) const {
+        std::string text = fmt::format("{} exited with status {}", options_.solver, exitCode);
+        if (exitCode > 128) {
+            text += fmt::format(" (killed by signal {}{})", exitCode - 128, options_.ranks > 1 ? ", one rank or all" : "");
+        }
+        return text;
     }
 
     // Progress lines while the workers run; forwards a stop to the solvers.
