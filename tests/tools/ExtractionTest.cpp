@@ -1,5 +1,6 @@
 // `collapse extract`: the HDF5 file of a run, read back.
 #include "SyntheticRun.hpp"
+#include "common/Errors.hpp"
 #include "common/Process.hpp"
 #include "results/Extraction.hpp"
 #include "results/Hdf5File.hpp"
@@ -40,4 +41,23 @@ TEST(Extraction, H5dumpReadsTheFile) {
     const fs::path run = gc::test::syntheticRun("h5dump");
     gc::extractRun(run, run / "results.h5");
     EXPECT_EQ(gc::runProcess({"h5dump", "-H", "results.h5"}, run, run / "h5dump.log").exitCode, 0);
+}
+
+TEST(Extraction, AFailedWriteKeepsThePreviousFile) {
+    const fs::path run = gc::test::syntheticRun("extract-full");
+    const fs::path file = run / "results.h5";
+    gc::extractRun(run, file);
+    const auto before = fs::file_size(file);
+    fs::create_symlink("/dev/full", file.string() + ".tmp");  // a full disk under the new file
+    try {
+        gc::extractRun(run, file);
+        ADD_FAILURE() << "a write to a full disk succeeded";
+    } catch (const gc::Failure& e) {
+        EXPECT_NE(std::string(e.what()).find("cannot write " + file.string()), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("the previous file is kept"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(fs::file_size(file), before);
+    EXPECT_FALSE(fs::exists(fs::symlink_status(file.string() + ".tmp")));
+    const gc::Hdf5File h5(file, gc::Hdf5File::Mode::Read);
+    EXPECT_EQ(h5.readVector("/diagnostics/time"), (std::vector<double>{0.01, 0.66}));
 }

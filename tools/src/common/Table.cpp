@@ -5,7 +5,12 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -51,17 +56,39 @@ std::map<std::string, std::string> readKeyValueFile(const std::filesystem::path&
     return values;
 }
 
+namespace {
+
+// Writes all of `text` to `fd` and flushes it to the disk; false (errno set) on any failure.
+bool writeAndSync(int fd, const std::string& text) {
+    for (std::size_t done = 0; done < text.size();) {
+        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return false;
+        done += static_cast<std::size_t>(n);
+    }
+    return ::fsync(fd) == 0 || errno == EINVAL;  // EINVAL: a file that cannot be synced (a device)
+}
+
+}  // namespace
+
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text) {
+    // Written beside the target, synced, then renamed over it: a reader, a
+    // crash or a full disk sees the old file or the new one, never a part.
     const std::filesystem::path tmp = path.string() + ".tmp";
-    {
-        std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-        os << text;
-        os.flush();
-        if (!os) throw Failure(fmt::format("cannot write {}", tmp.string()));
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    bool ok = fd >= 0 && writeAndSync(fd, text);
+    int error = errno;
+    if (fd >= 0 && ::close(fd) != 0 && ok) {
+        ok = false;  // a full disk may only show at close
+        error = errno;
     }
     std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) throw Failure(fmt::format("cannot rename {} to {}: {}", tmp.string(), path.string(), ec.message()));
+    if (ok) std::filesystem::rename(tmp, path, ec);
+    if (!ok || ec) {
+        std::filesystem::remove(tmp, ec);
+        throw Failure(fmt::format("cannot write {}: {}{}", path.string(), std::strerror(ok ? ec.value() : error),
+                                  std::filesystem::exists(path) ? " (the previous file is kept)" : ""));
+    }
 }
 
 }  // namespace gc

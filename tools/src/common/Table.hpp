@@ -20,7 +20,10 @@ void writeCsv(const Table& table, std::ostream& os);
 // Writes through a temporary file and a rename, so a reader never sees half a file.
 void writeCsvFile(const Table& table, const std::filesystem::path& path);
 
-// Writes `text` to `path` atomically (temporary file in the same folder, then rename).
+// Writes `text` to `path` atomically: a temporary file in the same folder,
+// synced to the disk, then renamed over `path`. A failed write (full disk,
+// missing folder, no permission) throws Failure naming `path` and the
+// reason, removes the temporary file and leaves the previous `path` as it was.
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 
 // The whole file as text; empty when it cannot be read.

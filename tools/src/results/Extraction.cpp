@@ -106,14 +106,22 @@ void writeProfiles(Hdf5File& h5, const RunResults& r) {
 void extractRun(const fs::path& caseDir, const fs::path& out) {
     const RunResults results = readRunResults(caseDir);
     const fs::path tmp = out.string() + ".tmp";
-    {
-        Hdf5File h5(tmp, Hdf5File::Mode::Create);
-        writeRunInfo(h5, caseDir);
-        writeParameters(h5, caseDir);
-        writeDiagnostics(h5, results);
-        writeProfiles(h5, results);
+    try {
+        {
+            Hdf5File h5(tmp, Hdf5File::Mode::Create);
+            writeRunInfo(h5, caseDir);
+            writeParameters(h5, caseDir);
+            writeDiagnostics(h5, results);
+            writeProfiles(h5, results);
+        }
+        fs::rename(tmp, out);
+    } catch (const std::exception& e) {
+        // The previous results.h5, if any, stays whole; the partial file goes.
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw Failure(fmt::format("cannot write {}: {}{}", out.string(), e.what(),
+                                  fs::exists(out) ? " (the previous file is kept)" : ""));
     }
-    fs::rename(tmp, out);
 }
 
 }  // namespace gc
