@@ -28,6 +28,7 @@ add_library(gc_pipeline STATIC
     src/validation/PaperValues.cpp
     src/validation/Validation.cpp
     src/report/ClosureSeries.cpp
+    src/report/FieldFigures.cpp
     src/report/Report.cpp
     src/studies/Benchmark.cpp
     src/studies/GridConvergence.cpp
@@ -53,6 +54,7 @@ add_library(gc_pipeline STATIC
     src/commands/report/ReportCommand.cpp
     src/commands/run/RunCommand.cpp
     src/commands/validate/ValidateCommand.cpp
+    src/commands/figures/FiguresCommand.cpp
     src/app/Collapse.cpp)
 target_include_directories(gc_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
@@ -63,6 +65,7 @@ endif()
 target_compile_definitions(gc_pipeline PRIVATE
     GC_REFERENCE_DATA_DEFAULT="${PROJECT_SOURCE_DIR}/reference-data"
     GC_CASES_DEFAULT="${PROJECT_SOURCE_DIR}/cases"
+    GC_FIELD_FIGURES_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/paraview/collapse_figures.py"
     GC_GIT_REVISION="${GC_GIT_REVISION}")
 if(GC_WITH_OPENFOAM)
     # Built together: generated cases load this build's function objects by

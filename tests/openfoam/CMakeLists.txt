@@ -76,6 +76,10 @@ add_test(NAME openfoam.regression.looseRunout
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression_test.sh
         ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_REFERENCE_DATA_DIR} ${GC_TEST_CASES})
 set_tests_properties(openfoam.regression.looseRunout PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
+add_test(NAME openfoam.figures.fieldFigures
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.sh
+        ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_REFERENCE_DATA_DIR} ${GC_TEST_CASES})
+set_tests_properties(openfoam.figures.fieldFigures PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
 add_test(NAME openfoam.run.localEngine
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_engine_test.sh
         ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_TEST_CASES})

@@ -7,6 +7,7 @@
 #include "commands/campaign/CampaignCommand.hpp"
 #include "commands/closures/ClosuresCommands.hpp"
 #include "commands/extract/ExtractCommand.hpp"
+#include "commands/figures/FiguresCommand.hpp"
 #include "commands/generate/GenerateCommand.hpp"
 #include "commands/report/ReportCommand.hpp"
 #include "commands/run/RunCommand.hpp"
@@ -29,6 +30,7 @@ const std::vector<Command>& topLevelCommands() {
         {"generate", "write an OpenFOAM case directory from a case spec", generate},
         {"run", "run case directories locally, a few at a time, resumable", runCommand},
         {"extract", "turn finished runs into HDF5 files (docs/hdf5-schema.md)", extract},
+        {"figures", "the paper's field figures (Figs. 4, 5) of a run, through ParaView's reader", figures},
         {"report", "Markdown and HTML report with figures of runs against the experiments", report},
         {"validate", "compare a run with the paper and the experiments; fail over tolerance", validate},
     };

@@ -1,0 +1,126 @@
+"""The paper's field figures (Lee & Huang, Figs. 4 and 5) for one run:
+the contours c = 0.1 and 0.5 over a colour map (p_d by default), the
+experiment's free surface as symbols, axes in cm. The fields are read by
+ParaView's OpenFOAM reader (the `<case>.foam` that `collapse generate`
+writes) and drawn by matplotlib offscreen. `collapse figures` runs this with
+pvpython; it can be run by hand the same way:
+
+    pvpython collapse_figures.py --foam RUN/case.foam --out DIR --times 0.66 1.32 \
+        [--color p_d|c|us|slip] [--experiment 0.66=surface.csv ...]
+"""
+import argparse
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from paraview import servermanager  # noqa: E402
+from paraview.simple import CellCenters, MergeBlocks, OpenFOAMReader  # noqa: E402
+from vtk.numpy_interface import dataset_adapter as dsa  # noqa: E402
+
+COLOURS = {  # name: (label, colour map, symmetric about 0)
+    "p_d": ("p$_d$ [Pa]", "RdBu_r", True),
+    "c": ("c [-]", "viridis", False),
+    "us": ("|u$_s$| [cm/s]", "magma", False),
+    "slip": ("|u$_f$ - u$_s$| [cm/s]", "magma", False),
+}
+
+
+def arguments():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--foam", required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--times", type=float, nargs="+", required=True)
+    p.add_argument("--color", choices=sorted(COLOURS), default="p_d")
+    p.add_argument("--experiment", nargs="*", default=[], help="TIME=CSV of x, h [m] of the measured surface")
+    p.add_argument("--title", default="")
+    return p.parse_args()
+
+
+def measured_surfaces(pairs):
+    surfaces = {}
+    for pair in pairs:
+        t, path = pair.split("=", 1)
+        surfaces[float(t)] = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    return surfaces
+
+
+def fields_at(reader, centres, t):
+    centres.UpdatePipeline(t)
+    data = dsa.WrapDataObject(servermanager.Fetch(centres))
+    xy = np.asarray(data.Points)[:, :2]
+    us, uf = np.asarray(data.PointData["Us"]), np.asarray(data.PointData["Uf"])
+    return xy, {
+        "c": np.asarray(data.PointData["c"]),
+        "p_d": np.asarray(data.PointData["p_rgh"]),
+        "us": 100 * np.linalg.norm(us, axis=1),
+        "slip": 100 * np.linalg.norm(uf - us, axis=1),
+    }
+
+
+def grid_of(xy, values):
+    """Cell centres of the structured mesh as 2-D arrays (x along columns)."""
+    xs, ys = np.unique(np.round(xy[:, 0], 9)), np.unique(np.round(xy[:, 1], 9))
+    ix = np.searchsorted(xs, np.round(xy[:, 0], 9))
+    iy = np.searchsorted(ys, np.round(xy[:, 1], 9))
+    grid = {k: np.full((ys.size, xs.size), np.nan) for k in values}
+    for k, v in values.items():
+        grid[k][iy, ix] = v
+    return xs, ys, grid
+
+
+def draw(t, xs, ys, grid, colour, surface, args):
+    label, cmap, symmetric = COLOURS[colour]
+    field = grid[colour]
+    fig, ax = plt.subplots(figsize=(10, 3.6), constrained_layout=True)
+    lo, hi = np.nanpercentile(field, 1), np.nanpercentile(field, 99)
+    if symmetric:
+        lo, hi = -max(abs(lo), abs(hi), 1e-12), max(abs(lo), abs(hi), 1e-12)
+    image = ax.pcolormesh(100 * xs, 100 * ys, field, cmap=cmap, vmin=lo, vmax=hi, shading="nearest")
+    fig.colorbar(image, ax=ax, label=label, pad=0.01)
+    contours = ax.contour(100 * xs, 100 * ys, grid["c"], levels=[0.1, 0.5], colors=["0.35", "k"],
+                          linewidths=[1.0, 1.6])
+    ax.clabel(contours, fmt={0.1: "c = 0.1", 0.5: "c = 0.5"}, fontsize=8)
+    if surface is not None:
+        ax.plot(100 * surface[:, 0], 100 * surface[:, 1], "o", mfc="none", mec="tab:green", ms=4,
+                label="experiment (Rondon et al. 2011)")
+        ax.legend(loc="upper right", fontsize=8)
+    top = max(100 * ys[np.any(grid["c"] > 0.1, axis=1)].max(initial=0) * 1.8, 3)
+    ax.set_ylim(0, min(top, 100 * ys[-1]))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [cm]")
+    ax.set_ylabel("y [cm]")
+    ax.set_title(f"{args.title} t = {t:g} s".strip())
+    path = os.path.join(args.out, f"field_{colour}_t{t:g}.png")
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+    print(path)
+
+
+def main():
+    args = arguments()
+    os.makedirs(args.out, exist_ok=True)
+    reader = OpenFOAMReader(FileName=args.foam)
+    reader.MeshRegions = ["internalMesh"]
+    reader.CellArrays = ["c", "p_rgh", "Us", "Uf"]
+    written = np.asarray(reader.TimestepValues, dtype=float)
+    if written.size == 0:
+        raise SystemExit(f"{args.foam}: no written time to draw")
+    centres = CellCenters(Input=MergeBlocks(Input=reader))
+    surfaces = measured_surfaces(args.experiment)
+    drawn = set()
+    for wanted in args.times:
+        t = float(written[np.argmin(np.abs(written - wanted))])  # the written time nearest
+        if t in drawn:
+            continue
+        drawn.add(t)
+        xy, values = fields_at(reader, centres, t)
+        xs, ys, grid = grid_of(xy, values)
+        # The measured surface only where the run has a time written close to it
+        surface = surfaces.get(wanted) if abs(t - wanted) <= 0.05 * max(wanted, 0.1) else None
+        draw(t, xs, ys, grid, args.color, surface, args)
+
+
+main()

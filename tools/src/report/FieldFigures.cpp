@@ -1,0 +1,95 @@
+#include "report/FieldFigures.hpp"
+
+#include "common/Errors.hpp"
+#include "common/IniFile.hpp"
+#include "common/Process.hpp"
+#include "common/Table.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
+
+namespace gc {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string figureScript() {
+    const char* configured = std::getenv("GC_FIELD_FIGURES_SCRIPT");
+    return configured ? configured : GC_FIELD_FIGURES_SCRIPT_DEFAULT;
+}
+
+fs::path foamFileOf(const fs::path& run) {
+    for (const auto& entry : fs::directory_iterator(run)) {
+        if (entry.path().extension() == ".foam") return entry.path();
+    }
+    throw Failure(fmt::format("{}: no <case>.foam file (cases written by collapse generate have one)",
+                              run.string()));
+}
+
+// Each measured surface as a CSV of x, h [m] for the script; "TIME=CSV" arguments.
+std::vector<std::string> surfaceArguments(const FieldFigureRequest& r) {
+    std::vector<std::string> args;
+    for (const auto& s : r.surfaces) {
+        Table table{{"x", "h"}, {}};
+        for (const auto& p : s.points) table.rows.push_back({p.x, p.y});
+        const fs::path csv = r.out / fmt::format("experiment_t{:g}.csv", s.time);
+        writeCsvFile(table, csv);
+        args.push_back(fmt::format("{:.17g}={}", s.time, fs::absolute(csv).string()));
+    }
+    return args;
+}
+
+}  // namespace
+
+const std::vector<std::string>& fieldFigureColours() {
+    static const std::vector<std::string> colours{"p_d", "c", "us", "slip"};
+    return colours;
+}
+
+std::vector<double> writtenTimes(const fs::path& run) {
+    std::vector<double> times;
+    for (const auto& entry : fs::directory_iterator(run)) {
+        const auto t = parseNumber(entry.path().filename().string());
+        if (entry.is_directory() && t && *t > 0) times.push_back(*t);
+    }
+    std::sort(times.begin(), times.end());
+    return times;
+}
+
+std::vector<fs::path> drawFieldFigures(const FieldFigureRequest& r) {
+    if (!programAvailable("pvpython")) {
+        throw Failure("'pvpython' not found: field figures need ParaView's Python (Debian packages "
+                      "paraview and python3-paraview; scripts/setup installs them)");
+    }
+    if (std::find(fieldFigureColours().begin(), fieldFigureColours().end(), r.colour) ==
+        fieldFigureColours().end()) {
+        throw InputError(fmt::format("--color {}: allowed p_d, c, us, slip", r.colour));
+    }
+    const fs::path foam = foamFileOf(r.run);
+    if (writtenTimes(r.run).empty()) throw Failure(fmt::format("{}: no written time to draw", r.run.string()));
+    fs::create_directories(r.out);
+    std::vector<std::string> argv{"pvpython", figureScript(), "--foam", fs::absolute(foam).string(),
+                                  "--out", fs::absolute(r.out).string(), "--color", r.colour, "--title", r.title,
+                                  "--times"};
+    for (double t : r.times) argv.push_back(fmt::format("{:.17g}", t));
+    argv.push_back("--experiment");
+    for (auto& a : surfaceArguments(r)) argv.push_back(std::move(a));
+    const fs::path log = r.out / "figures.log";
+    const auto result = runProcess(argv, r.out, log);
+    if (result.exitCode != 0) {
+        throw Failure(fmt::format("pvpython failed drawing the fields of {} (exit {}):\n{}", r.run.string(),
+                                  result.exitCode, tailOfFile(log, 12)));
+    }
+    std::vector<fs::path> pngs;
+    std::istringstream lines(readTextFile(log));
+    for (std::string line; std::getline(lines, line);) {
+        if (line.size() > 4 && line.compare(line.size() - 4, 4, ".png") == 0) pngs.emplace_back(line);
+    }
+    return pngs;
+}
+
+}  // namespace gc

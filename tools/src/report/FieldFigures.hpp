@@ -1,0 +1,35 @@
+// The paper's field figures (Figs. 4 and 5) of one run: contours c = 0.1 and
+// 0.5 over a colour map of p_d (or c, |u_s|, the slip |u_f - u_s|), with the
+// experiment's free surface as symbols. The fields are read through the
+// run's `<case>.foam` by ParaView's OpenFOAM reader, in pvpython (Debian's
+// python3-paraview), by tools/paraview/collapse_figures.py.
+#pragma once
+
+#include "validation/Experiments.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace gc {
+
+struct FieldFigureRequest {
+    std::filesystem::path run;          // a case directory with written times
+    std::filesystem::path out;          // where the PNGs go
+    std::vector<double> times;          // the written time nearest each is drawn
+    std::string colour = "p_d";         // p_d | c | us | slip
+    std::vector<MeasuredSeries> surfaces;  // measured profiles, drawn at their own time
+    std::string title;
+};
+
+// The colour fields a figure can show.
+const std::vector<std::string>& fieldFigureColours();
+
+// Draws one PNG per time; returns their paths. Throws Failure naming what is
+// missing (pvpython, the .foam file, written times) or pvpython's log tail.
+std::vector<std::filesystem::path> drawFieldFigures(const FieldFigureRequest& request);
+
+// The times written in a case directory (its numeric folders above 0), sorted.
+std::vector<double> writtenTimes(const std::filesystem::path& run);
+
+}  // namespace gc
