@@ -14,6 +14,11 @@ for f in report/report.html report/report.md validation-case2-loose.txt validati
     [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
 done
 grep -q "paper_L@0.66" "$out/validation-case2-loose.txt" || { cat "$out/validation-case2-loose.txt"; exit 1; }
+# The field figures are in the report, and load from it
+for png in fields-case2-loose/field_p_d_t0.66.png fields-case3-dense/field_p_d_t3.png; do
+    [ -s "$out/report/$png" ] && grep -q "($png)" "$out/report/report.md" \
+        || { echo "field figure $png not in the report"; ls -R "$out/report"; exit 1; }
+done
 # The HDF5 files as a user reads them: h5py against the schema, then the
 # schema page's plotting example run as it is written there.
 python=${GC_PYTHON:-/usr/bin/python3}

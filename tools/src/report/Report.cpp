@@ -229,6 +229,11 @@ void writeReport(const std::vector<ReportedRun>& runs,
         for (const auto& f : runFigures(outDir, run, experiments)) {
             md += fmt::format("![{}]({})\n\n", f.caption, f.file);
         }
+        if (!run.fieldFigures.empty()) {
+            md += "Fields (as the paper's Figs. 4 and 5): the contours c = 0.1 and 0.5 over p_d, "
+                  "the experiment's surface as symbols, at the written time nearest each measured one.\n\n";
+        }
+        for (const auto& png : run.fieldFigures) md += fmt::format("![{} fields]({})\n\n", run.name, png);
     }
     writeFileAtomically(outDir / "report.md", md);
     writeFileAtomically(outDir / "report.html", markdownToHtml(md));

@@ -21,6 +21,7 @@ struct ReportedRun {
     std::string setup;      // what was run (describeRun)
     RunResults results;
     std::vector<Check> checks;
+    std::vector<std::string> fieldFigures;  // PNGs of FieldFigures.hpp, relative to the report's folder
 };
 
 // One sentence saying what a run directory holds: grid and cells, tau_p
