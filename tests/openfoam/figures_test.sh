@@ -2,7 +2,8 @@
 # The paper's field figures of a coarse Case 2 run: its <case>.foam opens in
 # ParaView's reader (pvpython) with the mesh's cell count, and
 # `collapse figures` draws PNGs that are not blank, with the experiment's
-# surface; a colour it does not know is refused.
+# surface, also from a parallel run's processor directories; a colour it
+# does not know is refused.
 # Usage: figures_test.sh <case2-loose spec> <experiments dir> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -46,6 +47,14 @@ PY
 check "share of the figure inked" "$inked" gt 0.2
 check "colours in the figure" "$colours" gt 100
 grep -q "field_p_d_t0.66.png" "$work/figs.out" || { cat "$work/figs.out"; exit 1; }
+# A parallel run before its times are reconstructed: read from processor*/
+generate_case "$1" "$work/ranks" --set cell_size=0.01 --set time.end=0.22 --set write_interval=0.22
+collapse run "$work/ranks" --ranks 2 > "$work/ranks.out" 2>&1 || { cat "$work/ranks.out"; exit 1; }
+rm -r "$work/ranks/0.22"
+[ -d "$work/ranks/processor1/0.22" ] || { echo "no time 0.22 in processor1"; ls "$work/ranks/processor1"; exit 1; }
+collapse figures "$work/ranks" --out "$work/figs-ranks" --times 0.22 > "$work/figs-ranks.out" 2>&1 \
+    || { cat "$work/figs-ranks.out"; exit 1; }
+[ -s "$work/figs-ranks/field_p_d_t0.22.png" ] || { echo "no figure of the decomposed run"; cat "$work/figs-ranks.out"; exit 1; }
 status=0
 collapse figures "$work/run" --out "$work/figs" --color pressure > "$work/bad.out" 2>&1 || status=$?
 check "exit status of an unknown colour" "$status" near "3:0"

@@ -6,7 +6,7 @@ writes) and drawn by matplotlib offscreen. `collapse figures` runs this with
 pvpython; it can be run by hand the same way:
 
     pvpython collapse_figures.py --foam RUN/case.foam --out DIR --times 0.66 1.32 \
-        [--color p_d|c|us|slip] [--experiment 0.66=surface.csv ...]
+        [--color p_d|c|us|slip] [--experiment 0.66=surface.csv ...] [--decomposed]
 """
 import argparse
 import os
@@ -36,6 +36,7 @@ def arguments():
     p.add_argument("--color", choices=sorted(COLOURS), default="p_d")
     p.add_argument("--experiment", nargs="*", default=[], help="TIME=CSV of x, h [m] of the measured surface")
     p.add_argument("--title", default="")
+    p.add_argument("--decomposed", action="store_true", help="read processor*/ (a parallel run not reconstructed)")
     return p.parse_args()
 
 
@@ -104,6 +105,9 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     reader = OpenFOAMReader(FileName=args.foam)
     reader.MeshRegions = ["internalMesh"]
+    if args.decomposed:
+        reader.CaseType = "Decomposed Case"
+        reader.UpdatePipelineInformation()  # the times of processor*/
     reader.CellArrays = ["c", "p_rgh", "Us", "Uf"]
     written = np.asarray(reader.TimestepValues, dtype=float)
     if written.size == 0:

@@ -70,11 +70,17 @@ std::vector<fs::path> drawFieldFigures(const FieldFigureRequest& r) {
         throw InputError(fmt::format("--color {}: allowed p_d, c, us, slip", r.colour));
     }
     const fs::path foam = foamFileOf(r.run);
-    if (writtenTimes(r.run).empty()) throw Failure(fmt::format("{}: no written time to draw", r.run.string()));
+    // A parallel run still going (or not reconstructed) has its times in processor*/ only.
+    const bool decomposed = writtenTimes(r.run).empty() && fs::is_directory(r.run / "processor0") &&
+                            !writtenTimes(r.run / "processor0").empty();
+    if (writtenTimes(r.run).empty() && !decomposed) {
+        throw Failure(fmt::format("{}: no written time to draw", r.run.string()));
+    }
     fs::create_directories(r.out);
     std::vector<std::string> argv{"pvpython", figureScript(), "--foam", fs::absolute(foam).string(),
-                                  "--out", fs::absolute(r.out).string(), "--color", r.colour, "--title", r.title,
-                                  "--times"};
+                                  "--out", fs::absolute(r.out).string(), "--color", r.colour, "--title", r.title};
+    if (decomposed) argv.push_back("--decomposed");
+    argv.push_back("--times");
     for (double t : r.times) argv.push_back(fmt::format("{:.17g}", t));
     argv.push_back("--experiment");
     for (auto& a : surfaceArguments(r)) argv.push_back(std::move(a));

@@ -25,7 +25,8 @@ struct FieldFigureRequest {
 // The colour fields a figure can show.
 const std::vector<std::string>& fieldFigureColours();
 
-// Draws one PNG per time; returns their paths. Throws Failure naming what is
+// Draws one PNG per time, from the case's written times or, for a parallel
+// run not reconstructed yet, from processor*/; returns the PNGs' paths. Throws Failure naming what is
 // missing (pvpython, the .foam file, written times) or pvpython's log tail.
 std::vector<std::filesystem::path> drawFieldFigures(const FieldFigureRequest& request);
 
