@@ -98,4 +98,18 @@ std::vector<fs::path> drawFieldFigures(const FieldFigureRequest& r) {
     return pngs;
 }
 
+std::vector<std::string> reportFieldFigures(const fs::path& run, const std::string& name,
+                                            const std::vector<MeasuredSeries>& profiles, const fs::path& reportDir) {
+    if (writtenTimes(run).empty()) return {};
+    FieldFigureRequest request;
+    request.run = run;
+    request.out = reportDir / ("fields-" + name);
+    request.title = name;
+    request.surfaces = profiles;
+    for (const auto& s : profiles) request.times.push_back(s.time);
+    std::vector<std::string> pngs;
+    for (const auto& png : drawFieldFigures(request)) pngs.push_back(fs::relative(png, reportDir).string());
+    return pngs;
+}
+
 }  // namespace gc

@@ -30,6 +30,13 @@ const std::vector<std::string>& fieldFigureColours();
 // missing (pvpython, the .foam file, written times) or pvpython's log tail.
 std::vector<std::filesystem::path> drawFieldFigures(const FieldFigureRequest& request);
 
+// A report's field figures of one run: at the times of `profiles` (drawn
+// over them), into <reportDir>/fields-<name>/; the PNGs' paths relative to
+// reportDir. None for a run that ended before its first write.
+std::vector<std::string> reportFieldFigures(const std::filesystem::path& run, const std::string& name,
+                                            const std::vector<MeasuredSeries>& profiles,
+                                            const std::filesystem::path& reportDir);
+
 // The times written in a case directory (its numeric folders above 0), sorted.
 std::vector<double> writtenTimes(const std::filesystem::path& run);
 

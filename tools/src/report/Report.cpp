@@ -98,8 +98,7 @@ std::vector<Figure> profileFigures(const fs::path& dir, const std::string& prefi
                                    const std::vector<MeasuredSeries>& experiments,
                                    const std::string& packing) {
     std::vector<Figure> figures;
-    for (const auto& m : experiments) {
-        if (m.packing != packing || m.kind != MeasuredSeries::Kind::Profile) continue;
+    for (const auto& m : profilesOf(experiments, packing)) {
         const auto* p05 = r.profileNear("0.5", m.time, 0.006);
         if (!p05) continue;
         const auto* p01 = r.profileNear("0.1", m.time, 0.006);

@@ -85,4 +85,12 @@ std::vector<MeasuredSeries> loadExperiments(const fs::path& dataDir, const fs::p
     return series;
 }
 
+std::vector<MeasuredSeries> profilesOf(const std::vector<MeasuredSeries>& measured, const std::string& packing) {
+    std::vector<MeasuredSeries> profiles;
+    for (const auto& m : measured) {
+        if (m.kind == MeasuredSeries::Kind::Profile && m.packing == packing) profiles.push_back(m);
+    }
+    return profiles;
+}
+
 }  // namespace gc

@@ -28,6 +28,9 @@ struct MeasuredSeries {
 std::vector<MeasuredSeries> loadExperiments(const std::filesystem::path& dataDir,
                                             const std::filesystem::path& manifest);
 
+// The measured free-surface profiles of one packing ("loose" or "dense"), in manifest order.
+std::vector<MeasuredSeries> profilesOf(const std::vector<MeasuredSeries>& measured, const std::string& packing);
+
 // Two-column numeric text with a one-line header, tab, comma or space separated.
 std::vector<Point> readTwoColumnFile(const std::filesystem::path& path);
 

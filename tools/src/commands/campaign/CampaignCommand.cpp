@@ -51,26 +51,6 @@ std::string checksText(const std::vector<Check>& checks) {
     return text;
 }
 
-// The run's field figures at the experiment's measured times, in the report's folder.
-std::vector<std::string> fieldFiguresOf(const fs::path& run, const CampaignCase& c,
-                                        const std::vector<MeasuredSeries>& measured, const std::string& out) {
-    if (writtenTimes(run).empty()) return {};  // ended before its first write: nothing to draw
-    FieldFigureRequest request;
-    request.run = run;
-    request.out = fs::path(out) / "report" / ("fields-" + c.spec);
-    request.title = c.spec;
-    for (const auto& s : measured) {
-        if (s.kind != MeasuredSeries::Kind::Profile || s.packing != c.packing) continue;
-        request.surfaces.push_back(s);
-        request.times.push_back(s.time);
-    }
-    std::vector<std::string> pngs;
-    for (const auto& png : drawFieldFigures(request)) {
-        pngs.push_back(fs::relative(png, fs::path(out) / "report").string());
-    }
-    return pngs;
-}
-
 int validateCampaign(const Args& args, Context& ctx) {
     const std::string usage =
         "collapse campaign validate --out DIR --experiments DIR [--cell-size M] "
@@ -121,7 +101,9 @@ int validateCampaign(const Args& args, Context& ctx) {
         writeFileAtomically(fs::path(out) / ("validation-" + plan[i].spec + ".txt"), text);
         fmt::print(ctx.out, "\n{} ({} packing):\n{}", plan[i].spec, plan[i].packing, text);
         reported.push_back({plan[i].spec, plan[i].packing, describeRun(runDirs[i]), std::move(results),
-                            std::move(checks), fieldFiguresOf(runDirs[i], plan[i], measured, out)});
+                            std::move(checks),
+                            reportFieldFigures(runDirs[i], plan[i].spec, profilesOf(measured, plan[i].packing),
+                                               fs::path(out) / "report")});
     }
     if (!reported.empty()) {
         writeReport(reported, measured, fs::path(out) / "report");

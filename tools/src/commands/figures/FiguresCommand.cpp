@@ -8,22 +8,7 @@
 
 #include <fmt/ostream.h>
 
-#include <cmath>
-
 namespace gc::cli {
-
-namespace {
-
-// The measured free surfaces of `packing`, and their times.
-std::vector<MeasuredSeries> surfacesOf(const std::vector<MeasuredSeries>& measured, const std::string& packing) {
-    std::vector<MeasuredSeries> surfaces;
-    for (const auto& s : measured) {
-        if (s.kind == MeasuredSeries::Kind::Profile && s.packing == packing) surfaces.push_back(s);
-    }
-    return surfaces;
-}
-
-}  // namespace
 
 int figures(const Args& args, Context& ctx) {
     const std::string usage =
@@ -56,7 +41,7 @@ int figures(const Args& args, Context& ctx) {
     request.out = out;
     request.title = std::filesystem::path(run).filename().string();
     if (!packing.empty()) {
-        request.surfaces = surfacesOf(
+        request.surfaces = profilesOf(
             loadExperiments(experiments, std::filesystem::path(referenceData) / "rondon2011.ini"), packing);
     }
     if (request.times.empty()) {

@@ -2,6 +2,7 @@
 
 #include "cli/Options.hpp"
 #include "common/Errors.hpp"
+#include "report/FieldFigures.hpp"
 #include "report/Report.hpp"
 
 #include <fmt/ostream.h>
@@ -36,8 +37,9 @@ int report(const Args& args, Context& ctx) {
         const std::string& packing = packings.size() == 1 ? packings[0] : packings[i];
         RunResults results = readRunResults(runs[i]);
         auto checks = buildChecks(results, measured, paper, packing);
-        reported.push_back({std::filesystem::path(runs[i]).filename().string(), packing,
-                            describeRun(runs[i]), std::move(results), std::move(checks)});
+        const std::string name = std::filesystem::path(runs[i]).filename().string();
+        reported.push_back({name, packing, describeRun(runs[i]), std::move(results), std::move(checks),
+                            reportFieldFigures(runs[i], name, profilesOf(measured, packing), out)});
     }
     writeReport(reported, measured, out);
     fmt::print(ctx.out, "wrote {0}/report.md and {0}/report.html\n", out);
