@@ -14,6 +14,10 @@ for f in report/report.html report/report.md validation-case2-loose.txt validati
     [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
 done
 grep -q "paper_L@0.66" "$out/validation-case2-loose.txt" || { cat "$out/validation-case2-loose.txt"; exit 1; }
+for video in case2-loose.mp4 case3-dense.mp4; do
+    [ -s "$out/report/$video" ] && grep -q "($video)" "$out/report/report.md" \
+        || { echo "animation $video not linked from the report"; exit 1; }
+done
 # The field figures are in the report, and load from it
 for png in fields-case2-loose/field_p_d_t0.66.png fields-case3-dense/field_p_d_t3.png; do
     [ -s "$out/report/$png" ] && grep -q "($png)" "$out/report/report.md" \

@@ -2,8 +2,9 @@
 # The paper's field figures of a coarse Case 2 run: its <case>.foam opens in
 # ParaView's reader (pvpython) with the mesh's cell count, and
 # `collapse figures` draws PNGs that are not blank, with the experiment's
-# surface, also from a parallel run's processor directories; a colour it
-# does not know is refused.
+# surface, also from a parallel run's processor directories; `collapse
+# animate` makes an MP4 of one frame per written time; a colour it does not
+# know is refused.
 # Usage: figures_test.sh <case2-loose spec> <experiments dir> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -47,6 +48,10 @@ PY
 check "share of the figure inked" "$inked" gt 0.2
 check "colours in the figure" "$colours" gt 100
 grep -q "field_p_d_t0.66.png" "$work/figs.out" || { cat "$work/figs.out"; exit 1; }
+# The animation: one frame per written time (0.22, 0.44, 0.66)
+collapse animate "$work/run" --out "$work/run.mp4" > "$work/animate.out" 2>&1 || { cat "$work/animate.out"; exit 1; }
+frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$work/run.mp4")
+check "frames of the animation" "$frames" near "3:0"
 # A parallel run before its times are reconstructed: read from processor*/
 generate_case "$1" "$work/ranks" --set cell_size=0.01 --set time.end=0.22 --set write_interval=0.22
 collapse run "$work/ranks" --ranks 2 > "$work/ranks.out" 2>&1 || { cat "$work/ranks.out"; exit 1; }

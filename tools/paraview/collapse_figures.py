@@ -6,7 +6,7 @@ writes) and drawn by matplotlib offscreen. `collapse figures` runs this with
 pvpython; it can be run by hand the same way:
 
     pvpython collapse_figures.py --foam RUN/case.foam --out DIR --times 0.66 1.32 \
-        [--color p_d|c|us|slip] [--experiment 0.66=surface.csv ...] [--decomposed]
+        [--color p_d|c|us|slip] [--experiment 0.66=surface.csv ...] [--decomposed] [--animate]
 """
 import argparse
 import os
@@ -32,7 +32,8 @@ def arguments():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--foam", required=True)
     p.add_argument("--out", required=True)
-    p.add_argument("--times", type=float, nargs="+", required=True)
+    p.add_argument("--times", type=float, nargs="+", default=[])
+    p.add_argument("--animate", action="store_true", help="every written time as frame_NNNN.png, fixed scales")
     p.add_argument("--color", choices=sorted(COLOURS), default="p_d")
     p.add_argument("--experiment", nargs="*", default=[], help="TIME=CSV of x, h [m] of the measured surface")
     p.add_argument("--title", default="")
@@ -72,13 +73,24 @@ def grid_of(xy, values):
     return xs, ys, grid
 
 
-def draw(t, xs, ys, grid, colour, surface, args):
-    label, cmap, symmetric = COLOURS[colour]
-    field = grid[colour]
-    fig, ax = plt.subplots(figsize=(10, 3.6), constrained_layout=True)
+def colour_range(field, symmetric):
     lo, hi = np.nanpercentile(field, 1), np.nanpercentile(field, 99)
     if symmetric:
         lo, hi = -max(abs(lo), abs(hi), 1e-12), max(abs(lo), abs(hi), 1e-12)
+    return lo, hi
+
+
+def height_shown(ys, c):
+    """Where the grains are, with room above them [cm]."""
+    return min(max(100 * ys[np.any(c > 0.1, axis=1)].max(initial=0) * 1.8, 3), 100 * ys[-1])
+
+
+def draw(t, xs, ys, grid, colour, surface, args, path, fixed=None):
+    """One figure; `fixed` = (lo, hi, top) holds the scales of an animation's frames."""
+    label, cmap, symmetric = COLOURS[colour]
+    field = grid[colour]
+    fig, ax = plt.subplots(figsize=(10, 3.6), constrained_layout=True)
+    lo, hi = fixed[:2] if fixed else colour_range(field, symmetric)
     image = ax.pcolormesh(100 * xs, 100 * ys, field, cmap=cmap, vmin=lo, vmax=hi, shading="nearest")
     fig.colorbar(image, ax=ax, label=label, pad=0.01)
     contours = ax.contour(100 * xs, 100 * ys, grid["c"], levels=[0.1, 0.5], colors=["0.35", "k"],
@@ -88,16 +100,28 @@ def draw(t, xs, ys, grid, colour, surface, args):
         ax.plot(100 * surface[:, 0], 100 * surface[:, 1], "o", mfc="none", mec="tab:green", ms=4,
                 label="experiment (Rondon et al. 2011)")
         ax.legend(loc="upper right", fontsize=8)
-    top = max(100 * ys[np.any(grid["c"] > 0.1, axis=1)].max(initial=0) * 1.8, 3)
-    ax.set_ylim(0, min(top, 100 * ys[-1]))
+    ax.set_ylim(0, fixed[2] if fixed else height_shown(ys, grid["c"]))
     ax.set_aspect("equal")
     ax.set_xlabel("x [cm]")
     ax.set_ylabel("y [cm]")
     ax.set_title(f"{args.title} t = {t:g} s".strip())
-    path = os.path.join(args.out, f"field_{colour}_t{t:g}.png")
     fig.savefig(path, dpi=150)
     plt.close(fig)
     print(path)
+
+
+def animate(reader, centres, written, args):
+    """Every written time as frame_NNNN.png, on one colour scale and one height."""
+    frames = []
+    for t in written:
+        xy, values = fields_at(reader, centres, float(t))
+        frames.append((float(t),) + grid_of(xy, values))
+    label, cmap, symmetric = COLOURS[args.color]
+    ranges = np.array([colour_range(g[args.color], symmetric) for _, _, _, g in frames])
+    top = max(height_shown(ys, g["c"]) for _, _, ys, g in frames)
+    fixed = (ranges[:, 0].min(), ranges[:, 1].max(), top)
+    for i, (t, xs, ys, grid) in enumerate(frames):
+        draw(t, xs, ys, grid, args.color, None, args, os.path.join(args.out, f"frame_{i:04d}.png"), fixed)
 
 
 def main():
@@ -114,6 +138,9 @@ def main():
         raise SystemExit(f"{args.foam}: no written time to draw")
     centres = CellCenters(Input=MergeBlocks(Input=reader))
     surfaces = measured_surfaces(args.experiment)
+    if args.animate:
+        animate(reader, centres, written, args)
+        return
     drawn = set()
     for wanted in args.times:
         t = float(written[np.argmin(np.abs(written - wanted))])  # the written time nearest
@@ -124,7 +151,7 @@ def main():
         xs, ys, grid = grid_of(xy, values)
         # The measured surface only where the run has a time written close to it
         surface = surfaces.get(wanted) if abs(t - wanted) <= 0.05 * max(wanted, 0.1) else None
-        draw(t, xs, ys, grid, args.color, surface, args)
+        draw(t, xs, ys, grid, args.color, surface, args, os.path.join(args.out, f"field_{args.color}_t{t:g}.png"))
 
 
 main()

@@ -31,6 +31,7 @@ const std::vector<Command>& topLevelCommands() {
         {"run", "run case directories locally, a few at a time, resumable", runCommand},
         {"extract", "turn finished runs into HDF5 files (docs/hdf5-schema.md)", extract},
         {"figures", "the paper's field figures (Figs. 4, 5) of a run, through ParaView's reader", figures},
+        {"animate", "an MP4 of a run's collapse, one frame per written time", animate},
         {"report", "Markdown and HTML report with figures of runs against the experiments", report},
         {"validate", "compare a run with the paper and the experiments; fail over tolerance", validate},
     };

@@ -60,11 +60,17 @@ std::vector<double> writtenTimes(const fs::path& run) {
     return times;
 }
 
-std::vector<fs::path> drawFieldFigures(const FieldFigureRequest& r) {
-    if (!programAvailable("pvpython")) {
-        throw Failure("'pvpython' not found: field figures need ParaView's Python (Debian packages "
-                      "paraview and python3-paraview; scripts/setup installs them)");
-    }
+namespace {
+
+void requireProgram(const std::string& program, const std::string& why) {
+    if (!programAvailable(program)) throw Failure(fmt::format("'{}' not found: {}", program, why));
+}
+
+// Runs the figure script on the run of `r` with `mode` arguments (the times,
+// or --animate); the PNGs it wrote, in order.
+std::vector<fs::path> runFigureScript(const FieldFigureRequest& r, const std::vector<std::string>& mode) {
+    requireProgram("pvpython", "field figures need ParaView's Python (Debian packages paraview and "
+                               "python3-paraview; scripts/setup installs them)");
     if (std::find(fieldFigureColours().begin(), fieldFigureColours().end(), r.colour) ==
         fieldFigureColours().end()) {
         throw InputError(fmt::format("--color {}: allowed p_d, c, us, slip", r.colour));
@@ -80,10 +86,7 @@ std::vector<fs::path> drawFieldFigures(const FieldFigureRequest& r) {
     std::vector<std::string> argv{"pvpython", figureScript(), "--foam", fs::absolute(foam).string(),
                                   "--out", fs::absolute(r.out).string(), "--color", r.colour, "--title", r.title};
     if (decomposed) argv.push_back("--decomposed");
-    argv.push_back("--times");
-    for (double t : r.times) argv.push_back(fmt::format("{:.17g}", t));
-    argv.push_back("--experiment");
-    for (auto& a : surfaceArguments(r)) argv.push_back(std::move(a));
+    argv.insert(argv.end(), mode.begin(), mode.end());
     const fs::path log = r.out / "figures.log";
     const auto result = runProcess(argv, r.out, log);
     if (result.exitCode != 0) {
@@ -98,6 +101,38 @@ std::vector<fs::path> drawFieldFigures(const FieldFigureRequest& r) {
     return pngs;
 }
 
+}  // namespace
+
+std::vector<fs::path> drawFieldFigures(const FieldFigureRequest& r) {
+    fs::create_directories(r.out);
+    std::vector<std::string> mode{"--times"};
+    for (double t : r.times) mode.push_back(fmt::format("{:.17g}", t));
+    mode.push_back("--experiment");
+    for (auto& a : surfaceArguments(r)) mode.push_back(std::move(a));
+    return runFigureScript(r, mode);
+}
+
+void drawAnimation(const FieldFigureRequest& r, const fs::path& video, int framesPerSecond) {
+    requireProgram("ffmpeg", "the animation needs ffmpeg (Debian package ffmpeg; scripts/setup installs it)");
+    const auto frames = runFigureScript(r, {"--animate"});
+    if (frames.empty()) throw Failure(fmt::format("{}: no frame drawn", r.run.string()));
+    // Written beside the target and renamed: a killed encoding leaves no half video.
+    const fs::path tmp = video.parent_path() / (".tmp-" + video.filename().string());
+    const fs::path log = r.out / "ffmpeg.log";
+    const auto result = runProcess(
+        {"ffmpeg", "-y", "-loglevel", "error", "-framerate", std::to_string(framesPerSecond), "-i",
+         (fs::absolute(r.out) / "frame_%04d.png").string(), "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+         "-c:v", "libx264", "-pix_fmt", "yuv420p", "-f", "mp4", fs::absolute(tmp).string()},
+        r.out, log);
+    if (result.exitCode != 0) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw Failure(fmt::format("ffmpeg failed encoding {} (exit {}):\n{}", video.string(), result.exitCode,
+                                  tailOfFile(log, 12)));
+    }
+    fs::rename(tmp, video);
+}
+
 std::vector<std::string> reportFieldFigures(const fs::path& run, const std::string& name,
                                             const std::vector<MeasuredSeries>& profiles, const fs::path& reportDir) {
     if (writtenTimes(run).empty()) return {};
@@ -110,6 +145,16 @@ std::vector<std::string> reportFieldFigures(const fs::path& run, const std::stri
     std::vector<std::string> pngs;
     for (const auto& png : drawFieldFigures(request)) pngs.push_back(fs::relative(png, reportDir).string());
     return pngs;
+}
+
+std::string reportAnimation(const fs::path& run, const std::string& name, const fs::path& reportDir) {
+    if (writtenTimes(run).empty()) return {};
+    FieldFigureRequest request;
+    request.run = run;
+    request.out = reportDir / ("fields-" + name) / "frames";
+    request.title = name;
+    drawAnimation(request, reportDir / (name + ".mp4"), 8);
+    return name + ".mp4";
 }
 
 }  // namespace gc

@@ -30,12 +30,22 @@ const std::vector<std::string>& fieldFigureColours();
 // missing (pvpython, the .foam file, written times) or pvpython's log tail.
 std::vector<std::filesystem::path> drawFieldFigures(const FieldFigureRequest& request);
 
+// An MP4 of the collapse: every written time as a frame (request.out holds
+// the frames), one colour scale, the time in each frame's title. Needs ffmpeg.
+void drawAnimation(const FieldFigureRequest& request, const std::filesystem::path& video, int framesPerSecond);
+
 // A report's field figures of one run: at the times of `profiles` (drawn
 // over them), into <reportDir>/fields-<name>/; the PNGs' paths relative to
 // reportDir. None for a run that ended before its first write.
 std::vector<std::string> reportFieldFigures(const std::filesystem::path& run, const std::string& name,
                                             const std::vector<MeasuredSeries>& profiles,
                                             const std::filesystem::path& reportDir);
+
+// A report's animation of one run, <reportDir>/<name>.mp4 (frames in
+// fields-<name>/frames/); its path relative to reportDir, empty for a run
+// that ended before its first write.
+std::string reportAnimation(const std::filesystem::path& run, const std::string& name,
+                            const std::filesystem::path& reportDir);
 
 // The times written in a case directory (its numeric folders above 0), sorted.
 std::vector<double> writtenTimes(const std::filesystem::path& run);

@@ -233,6 +233,10 @@ void writeReport(const std::vector<ReportedRun>& runs,
                   "the experiment's surface as symbols, at the written time nearest each measured one.\n\n";
         }
         for (const auto& png : run.fieldFigures) md += fmt::format("![{} fields]({})\n\n", run.name, png);
+        if (!run.animation.empty()) {
+            md += fmt::format("The collapse as a video, one frame per written time: [{}]({})\n\n", run.animation,
+                              run.animation);
+        }
     }
     writeFileAtomically(outDir / "report.md", md);
     writeFileAtomically(outDir / "report.html", markdownToHtml(md));

@@ -22,6 +22,7 @@ struct ReportedRun {
     RunResults results;
     std::vector<Check> checks;
     std::vector<std::string> fieldFigures;  // PNGs of FieldFigures.hpp, relative to the report's folder
+    std::string animation;                  // its MP4, relative to the report's folder; empty: none
 };
 
 // One sentence saying what a run directory holds: grid and cells, tau_p

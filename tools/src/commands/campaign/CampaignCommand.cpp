@@ -100,10 +100,12 @@ int validateCampaign(const Args& args, Context& ctx) {
         const std::string text = checksText(checks);
         writeFileAtomically(fs::path(out) / ("validation-" + plan[i].spec + ".txt"), text);
         fmt::print(ctx.out, "\n{} ({} packing):\n{}", plan[i].spec, plan[i].packing, text);
+        const fs::path reportDir = fs::path(out) / "report";
         reported.push_back({plan[i].spec, plan[i].packing, describeRun(runDirs[i]), std::move(results),
                             std::move(checks),
                             reportFieldFigures(runDirs[i], plan[i].spec, profilesOf(measured, plan[i].packing),
-                                               fs::path(out) / "report")});
+                                               reportDir),
+                            reportAnimation(runDirs[i], plan[i].spec, reportDir)});
     }
     if (!reported.empty()) {
         writeReport(reported, measured, fs::path(out) / "report");

@@ -52,4 +52,28 @@ int figures(const Args& args, Context& ctx) {
     return 0;
 }
 
+int animate(const Args& args, Context& ctx) {
+    const std::string usage = "collapse animate RUN_DIR --out FILE.mp4 [--color p_d|c|us|slip] [--fps N]";
+    FieldFigureRequest request;
+    std::string run, out;
+    int fps = 8;
+    po::options_description desc("options");
+    desc.add_options()
+        ("run", po::value(&run)->required(), "a run directory with written times")
+        ("out", po::value(&out)->required(), "the MP4 file; its frames go to <file>.frames/")
+        ("color", po::value(&request.colour)->default_value(request.colour), "colour map: p_d, c, us (|u_s|), slip (|u_f - u_s|)")
+        ("fps", po::value(&fps)->default_value(fps), "frames (written times) per second of video, 1 to 60");
+    po::positional_options_description positional;
+    positional.add("run", 1);
+    const auto vm = parseOptions(desc, args, usage, ctx, positional);
+    if (!vm) return 0;
+    if (fps < 1 || fps > 60) throw InputError(fmt::format("--fps {} is out of range: allowed 1 to 60", fps));
+    request.run = run;
+    request.out = out + ".frames";
+    request.title = std::filesystem::path(run).filename().string();
+    drawAnimation(request, out, fps);
+    fmt::print(ctx.out, "wrote {}\n", out);
+    return 0;
+}
+
 }  // namespace gc::cli

@@ -8,3 +8,10 @@ namespace gc::cli {
 int figures(const Args& args, Context& ctx);
 
 }  // namespace gc::cli
+
+namespace gc::cli {
+
+// `collapse animate RUN_DIR --out FILE.mp4 [--color F] [--fps N]`
+int animate(const Args& args, Context& ctx);
+
+}  // namespace gc::cli

@@ -39,7 +39,8 @@ int report(const Args& args, Context& ctx) {
         auto checks = buildChecks(results, measured, paper, packing);
         const std::string name = std::filesystem::path(runs[i]).filename().string();
         reported.push_back({name, packing, describeRun(runs[i]), std::move(results), std::move(checks),
-                            reportFieldFigures(runs[i], name, profilesOf(measured, packing), out)});
+                            reportFieldFigures(runs[i], name, profilesOf(measured, packing), out),
+                            reportAnimation(runs[i], name, out)});
     }
     writeReport(reported, measured, out);
     fmt::print(ctx.out, "wrote {0}/report.md and {0}/report.html\n", out);
