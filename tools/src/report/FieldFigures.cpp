@@ -1,11 +1,11 @@
 #include "report/FieldFigures.hpp"
 
 #include "common/Errors.hpp"
-#include "common/IniFile.hpp"
 #include "common/Process.hpp"
 #include "common/Table.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -43,25 +43,6 @@ std::vector<std::string> surfaceArguments(const FieldFigureRequest& r) {
     return args;
 }
 
-}  // namespace
-
-const std::vector<std::string>& fieldFigureColours() {
-    static const std::vector<std::string> colours{"p_d", "c", "us", "slip"};
-    return colours;
-}
-
-std::vector<double> writtenTimes(const fs::path& run) {
-    std::vector<double> times;
-    for (const auto& entry : fs::directory_iterator(run)) {
-        const auto t = parseNumber(entry.path().filename().string());
-        if (entry.is_directory() && t && *t > 0) times.push_back(*t);
-    }
-    std::sort(times.begin(), times.end());
-    return times;
-}
-
-namespace {
-
 void requireProgram(const std::string& program, const std::string& why) {
     if (!programAvailable(program)) throw Failure(fmt::format("'{}' not found: {}", program, why));
 }
@@ -71,15 +52,15 @@ void requireProgram(const std::string& program, const std::string& why) {
 std::vector<fs::path> runFigureScript(const FieldFigureRequest& r, const std::vector<std::string>& mode) {
     requireProgram("pvpython", "field figures need ParaView's Python (Debian packages paraview and "
                                "python3-paraview; scripts/setup installs them)");
-    if (std::find(fieldFigureColours().begin(), fieldFigureColours().end(), r.colour) ==
-        fieldFigureColours().end()) {
-        throw InputError(fmt::format("--color {}: allowed p_d, c, us, slip", r.colour));
+    const auto& colours = fieldFigureColours();
+    if (std::find(colours.begin(), colours.end(), r.colour) == colours.end()) {
+        throw InputError(fmt::format("--color {}: allowed {}", r.colour, fmt::join(colours, ", ")));
     }
     const fs::path foam = foamFileOf(r.run);
     // A parallel run still going (or not reconstructed) has its times in processor*/ only.
-    const bool decomposed = writtenTimes(r.run).empty() && fs::is_directory(r.run / "processor0") &&
-                            !writtenTimes(r.run / "processor0").empty();
-    if (writtenTimes(r.run).empty() && !decomposed) {
+    const bool reconstructed = hasWrittenTimes(r.run);
+    const bool decomposed = !reconstructed && hasWrittenTimes(r.run / "processor0");
+    if (!reconstructed && !decomposed) {
         throw Failure(fmt::format("{}: no written time to draw", r.run.string()));
     }
     fs::create_directories(r.out);
@@ -102,6 +83,11 @@ std::vector<fs::path> runFigureScript(const FieldFigureRequest& r, const std::ve
 }
 
 }  // namespace
+
+const std::vector<std::string>& fieldFigureColours() {
+    static const std::vector<std::string> colours{"p_d", "c", "us", "slip"};
+    return colours;
+}
 
 std::vector<fs::path> drawFieldFigures(const FieldFigureRequest& r) {
     fs::create_directories(r.out);
@@ -135,7 +121,7 @@ void drawAnimation(const FieldFigureRequest& r, const fs::path& video, int frame
 
 std::vector<std::string> reportFieldFigures(const fs::path& run, const std::string& name,
                                             const std::vector<MeasuredSeries>& profiles, const fs::path& reportDir) {
-    if (writtenTimes(run).empty()) return {};
+    if (!hasWrittenTimes(run)) return {};
     FieldFigureRequest request;
     request.run = run;
     request.out = reportDir / ("fields-" + name);
@@ -148,7 +134,7 @@ std::vector<std::string> reportFieldFigures(const fs::path& run, const std::stri
 }
 
 std::string reportAnimation(const fs::path& run, const std::string& name, const fs::path& reportDir) {
-    if (writtenTimes(run).empty()) return {};
+    if (!hasWrittenTimes(run)) return {};
     FieldFigureRequest request;
     request.run = run;
     request.out = reportDir / ("fields-" + name) / "frames";

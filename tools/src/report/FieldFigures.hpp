@@ -5,6 +5,7 @@
 // python3-paraview), by tools/paraview/collapse_figures.py.
 #pragma once
 
+#include "run/TimeDirectories.hpp"
 #include "validation/Experiments.hpp"
 
 #include <filesystem>
@@ -46,8 +47,5 @@ std::vector<std::string> reportFieldFigures(const std::filesystem::path& run, co
 // that ended before its first write.
 std::string reportAnimation(const std::filesystem::path& run, const std::string& name,
                             const std::filesystem::path& reportDir);
-
-// The times written in a case directory (its numeric folders above 0), sorted.
-std::vector<double> writtenTimes(const std::filesystem::path& run);
 
 }  // namespace gc

@@ -120,10 +120,15 @@ std::optional<std::string> latestProblem(const std::vector<fs::path>& roots, dou
 
 }  // namespace
 
-bool hasWrittenTimes(const fs::path& root) {
-    const auto times = timesOf(root);
-    return !times.empty() && times.rbegin()->first > 0;
+std::vector<double> writtenTimes(const fs::path& root) {
+    std::vector<double> times;
+    for (const auto& [t, dir] : timesOf(root)) {
+        if (t > 0) times.push_back(t);
+    }
+    return times;
 }
+
+bool hasWrittenTimes(const fs::path& root) { return !writtenTimes(root).empty(); }
 
 bool isCompleteTime(const fs::path& timeDir, const fs::path& reference) {
     return !problemOf(timeDir, reference);

@@ -17,9 +17,12 @@ namespace gc {
 // holds at its top level, and its uniform/time.
 bool isCompleteTime(const std::filesystem::path& timeDir, const std::filesystem::path& reference);
 
-// Whether `root` (a case or a processor directory) holds a written time
-// besides 0: a multi-rank run that ended before its first write has none
-// to reconstruct.
+// The written times of `root` (a case or a processor directory) besides 0,
+// ascending; none for a folder that does not exist.
+std::vector<double> writtenTimes(const std::filesystem::path& root);
+
+// Whether `root` holds a written time besides 0: a multi-rank run that
+// ended before its first write has none to reconstruct.
 bool hasWrittenTimes(const std::filesystem::path& root);
 
 // Sets aside, from the latest down, every written time (not 0) of the case

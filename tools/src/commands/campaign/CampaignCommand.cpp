@@ -91,6 +91,7 @@ int validateCampaign(const Args& args, Context& ctx) {
     const RunSummary summary = runCases(runDirs, runOptions, ctx.out, InterruptGuard::requested());
     if (summary.interrupted > 0 || InterruptGuard::requested()) return static_cast<int>(ExitCode::Interrupted);
 
+    const fs::path reportDir = fs::path(out) / "report";
     std::vector<ReportedRun> reported;
     for (std::size_t i = 0; i < plan.size(); ++i) {
         if (readRunState(runDirs[i]).status != RunStatus::Done) continue;
@@ -100,7 +101,6 @@ int validateCampaign(const Args& args, Context& ctx) {
         const std::string text = checksText(checks);
         writeFileAtomically(fs::path(out) / ("validation-" + plan[i].spec + ".txt"), text);
         fmt::print(ctx.out, "\n{} ({} packing):\n{}", plan[i].spec, plan[i].packing, text);
-        const fs::path reportDir = fs::path(out) / "report";
         reported.push_back({plan[i].spec, plan[i].packing, describeRun(runDirs[i]), std::move(results),
                             std::move(checks),
                             reportFieldFigures(runDirs[i], plan[i].spec, profilesOf(measured, plan[i].packing),
@@ -108,8 +108,8 @@ int validateCampaign(const Args& args, Context& ctx) {
                             reportAnimation(runDirs[i], plan[i].spec, reportDir)});
     }
     if (!reported.empty()) {
-        writeReport(reported, measured, fs::path(out) / "report");
-        fmt::print(ctx.out, "\nreport: {}\n", (fs::path(out) / "report" / "report.html").string());
+        writeReport(reported, measured, reportDir);
+        fmt::print(ctx.out, "\nreport: {}\n", (reportDir / "report.html").string());
     }
     if (summary.failed > 0) {
         throw Failure(fmt::format("{} of {} runs failed:\n  {}", summary.failed, plan.size(),
