@@ -62,3 +62,12 @@ TEST_F(AtomicWrite, AMissingFolderIsNamed) {
         << message;
     EXPECT_EQ(message.find("previous"), std::string::npos) << message;
 }
+
+TEST_F(AtomicWrite, AFailedRenameSaysWhy) {
+    const fs::path target = dir_ / "report";  // a folder where the file should go
+    fs::create_directories(target / "figures");
+    const std::string message = messageOf(target, "x");
+    EXPECT_NE(message.find("cannot write " + target.string() + ": Is a directory"), std::string::npos) << message;
+    EXPECT_FALSE(fs::exists(target.string() + ".tmp"));
+    EXPECT_TRUE(fs::is_directory(target / "figures"));
+}

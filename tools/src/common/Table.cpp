@@ -85,10 +85,15 @@ void writeFileAtomically(const std::filesystem::path& path, const std::string& t
     std::error_code ec;
     if (ok) std::filesystem::rename(tmp, path, ec);
     if (!ok || ec) {
+        const std::string reason = ok ? ec.message() : std::strerror(error);
         std::filesystem::remove(tmp, ec);
-        throw Failure(fmt::format("cannot write {}: {}{}", path.string(), std::strerror(ok ? ec.value() : error),
-                                  std::filesystem::exists(path) ? " (the previous file is kept)" : ""));
+        throwWriteFailure(path, reason);
     }
+}
+
+void throwWriteFailure(const std::filesystem::path& path, const std::string& reason) {
+    throw Failure(fmt::format("cannot write {}: {}{}", path.string(), reason,
+                              std::filesystem::exists(path) ? " (the previous file is kept)" : ""));
 }
 
 }  // namespace gc

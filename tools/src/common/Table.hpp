@@ -26,6 +26,10 @@ void writeCsvFile(const Table& table, const std::filesystem::path& path);
 // reason, removes the temporary file and leaves the previous `path` as it was.
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 
+// The Failure of a write to `path` that did not happen, with its reason and
+// whether the previous `path` is still there; for every atomic writer.
+[[noreturn]] void throwWriteFailure(const std::filesystem::path& path, const std::string& reason);
+
 // The whole file as text; empty when it cannot be read.
 std::string readTextFile(const std::filesystem::path& path);
 

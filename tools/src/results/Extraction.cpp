@@ -119,8 +119,7 @@ void extractRun(const fs::path& caseDir, const fs::path& out) {
         // The previous results.h5, if any, stays whole; the partial file goes.
         std::error_code ec;
         fs::remove(tmp, ec);
-        throw Failure(fmt::format("cannot write {}: {}{}", out.string(), e.what(),
-                                  fs::exists(out) ? " (the previous file is kept)" : ""));
+        throwWriteFailure(out, e.what());
     }
 }
 

@@ -66,10 +66,11 @@ double RunProgress::fraction() const {
     }
 }
 
-std::string progressLine(const fs::path& caseDir) {
-    const RunProgress p = readProgress(caseDir);
+std::string progressLine(const RunProgress& p) {
     return fmt::format("t = {} / {} s, deltaT = {} s, ETA {} s", p.time, p.endTime, p.deltaT, p.eta);
 }
+
+std::string progressLine(const fs::path& caseDir) { return progressLine(readProgress(caseDir)); }
 
 void writeDecomposeParDict(const fs::path& caseDir, int ranks) {
     writeFileAtomically(caseDir / "system/decomposeParDict",

@@ -84,6 +84,7 @@ struct RunProgress {
 RunProgress readProgress(const std::filesystem::path& caseDir);
 
 // "t = 0.41 / 1.32 s, deltaT = 0.0008 s, ETA 60 s"
+std::string progressLine(const RunProgress& progress);
 std::string progressLine(const std::filesystem::path& caseDir);
 
 }  // namespace gc

@@ -52,7 +52,7 @@ void ProgressBoard::show(const std::vector<std::pair<std::string, std::string>>&
     for (const auto& [name, dir] : running) {
         const RunProgress p = readProgress(dir);
         rows_.emplace_back(name, fmt::format("{}{} {}  {}", kPrefix, name, progressBar(p.fraction()),
-                                             progressLine(dir)));
+                                             progressLine(p)));
     }
     draw();
     out_.flush();
