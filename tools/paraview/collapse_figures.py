@@ -49,7 +49,7 @@ def measured_surfaces(pairs):
     return surfaces
 
 
-def fields_at(reader, centres, t):
+def fields_at(centres, t):
     centres.UpdatePipeline(t)
     data = dsa.WrapDataObject(servermanager.Fetch(centres))
     xy = np.asarray(data.Points)[:, :2]
@@ -110,13 +110,13 @@ def draw(t, xs, ys, grid, colour, surface, args, path, fixed=None):
     print(path)
 
 
-def animate(reader, centres, written, args):
+def animate(centres, written, args):
     """Every written time as frame_NNNN.png, on one colour scale and one height."""
     frames = []
     for t in written:
-        xy, values = fields_at(reader, centres, float(t))
+        xy, values = fields_at(centres, float(t))
         frames.append((float(t),) + grid_of(xy, values))
-    label, cmap, symmetric = COLOURS[args.color]
+    symmetric = COLOURS[args.color][2]
     ranges = np.array([colour_range(g[args.color], symmetric) for _, _, _, g in frames])
     top = max(height_shown(ys, g["c"]) for _, _, ys, g in frames)
     fixed = (ranges[:, 0].min(), ranges[:, 1].max(), top)
@@ -139,7 +139,7 @@ def main():
     centres = CellCenters(Input=MergeBlocks(Input=reader))
     surfaces = measured_surfaces(args.experiment)
     if args.animate:
-        animate(reader, centres, written, args)
+        animate(centres, written, args)
         return
     drawn = set()
     for wanted in args.times:
@@ -147,7 +147,7 @@ def main():
         if t in drawn:
             continue
         drawn.add(t)
-        xy, values = fields_at(reader, centres, t)
+        xy, values = fields_at(centres, t)
         xs, ys, grid = grid_of(xy, values)
         # The measured surface only where the run has a time written close to it
         surface = surfaces.get(wanted) if abs(t - wanted) <= 0.05 * max(wanted, 0.1) else None
