@@ -16,7 +16,9 @@ namespace {
 class AtomicWrite : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / "gc-atomic-write";
+        // One folder per test: ctest runs them in parallel.
+        dir_ = fs::temp_directory_path() /
+               ("gc-atomic-write-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }

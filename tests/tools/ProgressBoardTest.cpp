@@ -19,7 +19,10 @@ const std::string kErase = "\x1b[1A\x1b[2K";
 class ProgressBoardTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        run_ = fs::temp_directory_path() / "gc-progress-board" / "caseA";
+        // One folder per test: ctest runs them in parallel.
+        run_ = fs::temp_directory_path() /
+               ("gc-progress-board-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())) /
+               "caseA";
         fs::remove_all(run_.parent_path());
         fs::create_directories(run_ / "system");
         std::ofstream(run_ / "system/controlDict") << "FoamFile {}\nendTime         2;\n";
