@@ -43,6 +43,9 @@ collapse campaign validate --out "$out" --experiments "$1" --cell-size 0.01 --de
 grep -q "case2-loose: done already" "$out.again.log" && grep -q "case3-dense: done already" "$out.again.log" \
     || { cat "$out.again.log"; exit 1; }
 check "solver log of a finished run untouched" "$(stat -c %s "$out/runs/case2-loose/log.solver")" near "$size:0"
+# The report written again lists each field figure once, and reads in a browser.
+check "field figure of 0.66 s in the rewritten report" "$(grep -c 'field_p_d_t0.66.png' "$out/report/report.html")" near "1:0"
+"$here/report_in_browser.sh" "$out/report" "$2"
 # Another grid in the same folder would mix runs: refused before anything runs.
 if collapse campaign validate --out "$out" --experiments "$1" --cell-size 0.005 > "$out.other.log" 2>&1; then
     echo "a campaign folder made with another grid was reused"; exit 1

@@ -107,7 +107,7 @@ def draw(t, xs, ys, grid, colour, surface, args, path, fixed=None):
     ax.set_title(f"{args.title} t = {t:g} s".strip())
     fig.savefig(path, dpi=150)
     plt.close(fig)
-    print(path)
+    print(f"{t:.17g} {path}")  # what the caller reads back: each figure and the time it shows
 
 
 def animate(centres, written, args):

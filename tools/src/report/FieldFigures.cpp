@@ -47,9 +47,25 @@ void requireProgram(const std::string& program, const std::string& why) {
     if (!programAvailable(program)) throw Failure(fmt::format("'{}' not found: {}", program, why));
 }
 
+// The script's "<time> <png>" lines.
+std::vector<FieldFigure> figuresListedIn(const fs::path& log) {
+    std::vector<FieldFigure> figures;
+    std::istringstream lines(readTextFile(log));
+    for (std::string line; std::getline(lines, line);) {
+        std::istringstream fields(line);
+        FieldFigure f;
+        std::string png;
+        if (fields >> f.time >> png && png.size() > 4 && png.compare(png.size() - 4, 4, ".png") == 0) {
+            f.png = png;
+            figures.push_back(std::move(f));
+        }
+    }
+    return figures;
+}
+
 // Runs the figure script on the run of `r` with `mode` arguments (the times,
-// or --animate); the PNGs it wrote, in order.
-std::vector<fs::path> runFigureScript(const FieldFigureRequest& r, const std::vector<std::string>& mode) {
+// or --animate); the figures it drew, in order.
+std::vector<FieldFigure> runFigureScript(const FieldFigureRequest& r, const std::vector<std::string>& mode) {
     requireProgram("pvpython", "field figures need ParaView's Python (Debian packages paraview and "
                                "python3-paraview; scripts/setup installs them)");
     const auto& colours = fieldFigureColours();
@@ -68,18 +84,15 @@ std::vector<fs::path> runFigureScript(const FieldFigureRequest& r, const std::ve
                                   "--out", fs::absolute(r.out).string(), "--color", r.colour, "--title", r.title};
     if (decomposed) argv.push_back("--decomposed");
     argv.insert(argv.end(), mode.begin(), mode.end());
+    // The figures are read back from this run's log alone (runProcess appends).
     const fs::path log = r.out / "figures.log";
+    fs::remove(log);
     const auto result = runProcess(argv, r.out, log);
     if (result.exitCode != 0) {
         throw Failure(fmt::format("pvpython failed drawing the fields of {} (exit {}):\n{}", r.run.string(),
                                   result.exitCode, tailOfFile(log, 12)));
     }
-    std::vector<fs::path> pngs;
-    std::istringstream lines(readTextFile(log));
-    for (std::string line; std::getline(lines, line);) {
-        if (line.size() > 4 && line.compare(line.size() - 4, 4, ".png") == 0) pngs.emplace_back(line);
-    }
-    return pngs;
+    return figuresListedIn(log);
 }
 
 }  // namespace
@@ -89,7 +102,7 @@ const std::vector<std::string>& fieldFigureColours() {
     return colours;
 }
 
-std::vector<fs::path> drawFieldFigures(const FieldFigureRequest& r) {
+std::vector<FieldFigure> drawFieldFigures(const FieldFigureRequest& r) {
     fs::create_directories(r.out);
     std::vector<std::string> mode{"--times"};
     for (double t : r.times) mode.push_back(fmt::format("{:.17g}", t));
@@ -119,7 +132,7 @@ void drawAnimation(const FieldFigureRequest& r, const fs::path& video, int frame
     fs::rename(tmp, video);
 }
 
-std::vector<std::string> reportFieldFigures(const fs::path& run, const std::string& name,
+std::vector<ReportFieldFigure> reportFieldFigures(const fs::path& run, const std::string& name,
                                             const std::vector<MeasuredSeries>& profiles, const fs::path& reportDir) {
     if (!hasWrittenTimes(run)) return {};
     FieldFigureRequest request;
@@ -128,9 +141,11 @@ std::vector<std::string> reportFieldFigures(const fs::path& run, const std::stri
     request.title = name;
     request.surfaces = profiles;
     for (const auto& s : profiles) request.times.push_back(s.time);
-    std::vector<std::string> pngs;
-    for (const auto& png : drawFieldFigures(request)) pngs.push_back(fs::relative(png, reportDir).string());
-    return pngs;
+    std::vector<ReportFieldFigure> figures;
+    for (const auto& f : drawFieldFigures(request)) {
+        figures.push_back({fs::relative(f.png, reportDir).string(), f.time});
+    }
+    return figures;
 }
 
 std::string reportAnimation(const fs::path& run, const std::string& name, const fs::path& reportDir) {

@@ -23,22 +23,36 @@ struct FieldFigureRequest {
     std::string title;
 };
 
+// One drawn figure and the written time it shows.
+struct FieldFigure {
+    std::filesystem::path png;
+    double time = 0;
+};
+
 // The colour fields a figure can show.
 const std::vector<std::string>& fieldFigureColours();
 
 // Draws one PNG per time, from the case's written times or, for a parallel
-// run not reconstructed yet, from processor*/; returns the PNGs' paths. Throws Failure naming what is
-// missing (pvpython, the .foam file, written times) or pvpython's log tail.
-std::vector<std::filesystem::path> drawFieldFigures(const FieldFigureRequest& request);
+// run not reconstructed yet, from processor*/ (two wanted times nearest the
+// same written time give one figure). Throws Failure naming what is missing
+// (pvpython, the .foam file, written times) or pvpython's log tail.
+std::vector<FieldFigure> drawFieldFigures(const FieldFigureRequest& request);
 
 // An MP4 of the collapse: every written time as a frame (request.out holds
 // the frames), one colour scale, the time in each frame's title. Needs ffmpeg.
 void drawAnimation(const FieldFigureRequest& request, const std::filesystem::path& video, int framesPerSecond);
 
+// One field figure of a report: its PNG relative to the report's folder,
+// and the time it shows.
+struct ReportFieldFigure {
+    std::string file;
+    double time = 0;
+};
+
 // A report's field figures of one run: at the times of `profiles` (drawn
-// over them), into <reportDir>/fields-<name>/; the PNGs' paths relative to
-// reportDir. None for a run that ended before its first write.
-std::vector<std::string> reportFieldFigures(const std::filesystem::path& run, const std::string& name,
+// over them), into <reportDir>/fields-<name>/. None for a run that ended
+// before its first write.
+std::vector<ReportFieldFigure> reportFieldFigures(const std::filesystem::path& run, const std::string& name,
                                             const std::vector<MeasuredSeries>& profiles,
                                             const std::filesystem::path& reportDir);
 

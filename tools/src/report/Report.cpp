@@ -232,7 +232,10 @@ void writeReport(const std::vector<ReportedRun>& runs,
             md += "Fields (as the paper's Figs. 4 and 5): the contours c = 0.1 and 0.5 over p_d, "
                   "the experiment's surface as symbols, at the written time nearest each measured one.\n\n";
         }
-        for (const auto& png : run.fieldFigures) md += fmt::format("![{} fields]({})\n\n", run.name, png);
+        for (const auto& f : run.fieldFigures) {
+            md += fmt::format("![{}: p_d and the contours c = 0.1, 0.5 at t = {:g} s]({})\n\n", run.name, f.time,
+                              f.file);
+        }
         if (!run.animation.empty()) {
             md += fmt::format("The collapse as a video, one frame per written time: [{}]({})\n\n", run.animation,
                               run.animation);

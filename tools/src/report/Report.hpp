@@ -5,6 +5,7 @@
 // table of validation checks.
 #pragma once
 
+#include "report/FieldFigures.hpp"
 #include "results/RunResults.hpp"
 #include "validation/Experiments.hpp"
 #include "validation/Validation.hpp"
@@ -21,7 +22,7 @@ struct ReportedRun {
     std::string setup;      // what was run (describeRun)
     RunResults results;
     std::vector<Check> checks;
-    std::vector<std::string> fieldFigures;  // PNGs of FieldFigures.hpp, relative to the report's folder
+    std::vector<ReportFieldFigure> fieldFigures;
     std::string animation;                  // its MP4, relative to the report's folder; empty: none
 };
 

@@ -48,7 +48,9 @@ int figures(const Args& args, Context& ctx) {
         for (const auto& s : request.surfaces) request.times.push_back(s.time);
         if (request.times.empty()) request.times = writtenTimes(run);
     }
-    for (const auto& png : drawFieldFigures(request)) fmt::print(ctx.out, "wrote {}\n", png.string());
+    for (const auto& f : drawFieldFigures(request)) {
+        fmt::print(ctx.out, "wrote {} (t = {:g} s)\n", f.png.string(), f.time);
+    }
     return 0;
 }
 
