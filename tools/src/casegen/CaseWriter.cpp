@@ -175,7 +175,10 @@ std::string fvSchemes(const CaseSpec& s) {
 // (docs/performance.md). The mixture momentum predictor with SIMPLEC
 // (consistent): the outer loop converges in 3 iterations; without the
 // predictor it converged ever more slowly as the grid was refined
-// (docs/numerics.md). time.mixture_predictor = 0 turns both off.
+// (docs/numerics.md). time.mixture_predictor = 0 turns both off. The
+// velocity solves of the outer iterations before the last stop at 1 % of
+// their initial residual: they were half of a step's time, solved to 1e-9
+// in an iteration whose result the next one replaces (docs/performance.md).
 std::string fvSolution(const CaseSpec& s) {
     const char* predictor = s.time.mixturePredictor == 1 ? "yes" : "no";
     return foamHeader(s, "dictionary", "fvSolution") + fmt::format(
@@ -183,7 +186,8 @@ std::string fvSolution(const CaseSpec& s) {
         "    \"c(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
         "    p_rgh {{ solver GAMG; smoother GaussSeidel; tolerance 1e-8; relTol 0.01; }}\n"
         "    p_rghFinal {{ $p_rgh; relTol 0; }}\n"
-        "    \"(Us|Uf)(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-9; relTol 0; }}\n"
+        "    \"(Us|Uf)\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-9; relTol 0.01; }}\n"
+        "    \"(Us|Uf)Final\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-9; relTol 0; }}\n"
         "    \"(k|epsilon)(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
         "}}\n\nPIMPLE\n{{\n    nOuterCorrectors    {};\n    nCorrectors         1;\n"
         "    nNonOrthogonalCorrectors 0;\n    momentumPredictor   {};\n"
