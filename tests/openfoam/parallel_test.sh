@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Case 2 on a coarse 5 mm grid to 0.2 s, serially and decomposed on 2 MPI
-# ranks: H and L of both contours within 1 % of each other (issue 3 asks this
+# ranks: H and L of both contours within 1 % of each other (the requirement is
 # of the 2 mm run; the coarse grid keeps it inside CI's time), and solid mass
 # conserved on 2 ranks. The tank is cut to 12 cm so that the split between
 # the ranks (x = 6 cm) is the column's front: the collapse crosses it at once
