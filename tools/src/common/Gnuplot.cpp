@@ -30,25 +30,33 @@ void renderGnuplot(const std::filesystem::path& dir, const std::string& name,
     }
     const auto scriptPath = dir / (name + ".gp");
     const auto log = dir / (name + ".gnuplot.log");
+    const std::string png = name + ".png";
+    const std::string tmp = ".tmp-" + png;
     writeFileAtomically(scriptPath, script);
     std::filesystem::remove(log);
-    const auto result = runProcess({program, scriptPath.filename().string()}, dir, log);
+    const auto result = runProcess(
+        {program, "-e", fmt::format("outfile = '{}'", tmp), scriptPath.filename().string()}, dir, log);
+    std::error_code ec;
     if (result.exitCode != 0) {
+        std::filesystem::remove(dir / tmp, ec);
         throw Failure(fmt::format("gnuplot failed on {} (exit {}):\n{}", scriptPath.string(),
                                   result.exitCode, tailOfFile(log, 10)));
     }
+    std::filesystem::rename(dir / tmp, dir / png, ec);
+    if (ec) throwWriteFailure(dir / png, ec.message());
     std::filesystem::remove(log);
 }
 
-std::string gnuplotPreamble(const std::string& pngName, const std::string& title) {
+std::string gnuplotPreamble(const std::string& name, const std::string& title) {
     return fmt::format(
         "set terminal pngcairo enhanced size 800,600 font 'sans,12'\n"
-        "set output '{}'\n"
+        "if (!exists(\"outfile\")) outfile = '{}.png'\n"
+        "set output outfile\n"
         "set datafile separator ','\n"
         "set title \"{}\"\n"
         "set grid\n"
         "set key top right box opaque\n",
-        pngName, title);
+        name, title);
 }
 
 }  // namespace gc

@@ -63,7 +63,7 @@ Figure timeSeriesFigure(const fs::path& dir, const std::string& prefix, const Ru
                             i ? ", \\\n     " : "", base, i + 2, p.columns[i]);
     }
     renderGnuplot(dir, base,
-                  gnuplotPreamble(base + ".png", prefix + ": " + p.what) +
+                  gnuplotPreamble(base, prefix + ": " + p.what) +
                       (p.logTime ? "set logscale x\nset autoscale xfix\n" : "") +
                       fmt::format("set xlabel 't [s]'\nset ylabel '{}'\n{}", p.ylabel, kKeyBelow) +
                       plot + "\n");
@@ -88,7 +88,7 @@ Figure frontFigure(const fs::path& dir, const std::string& prefix, const RunResu
                             base);
     }
     renderGnuplot(dir, base,
-                  gnuplotPreamble(base + ".png", prefix + ": runout") +
+                  gnuplotPreamble(base, prefix + ": runout") +
                       "set xlabel 't [s]'\nset ylabel 'front position [cm]'\n" + kKeyBelow +
                       plot + "\n");
     return {base + ".png", "front positions against time: the run's contours and the experiment"};
@@ -118,7 +118,7 @@ std::vector<Figure> profileFigures(const fs::path& dir, const std::string& prefi
                             "'Rondon et al. (2011){}'\n", base, m.suspect ? " (suspect)" : "");
         renderGnuplot(
             dir, base,
-            gnuplotPreamble(base + ".png", fmt::format("{}: t = {:g} s", prefix, m.time)) +
+            gnuplotPreamble(base, fmt::format("{}: t = {:g} s", prefix, m.time)) +
                 "set xlabel 'x [cm]'\nset ylabel 'h [cm]'\nset yrange [0:*]\n" + plot);
         figures.push_back({base + ".png", fmt::format("free surface at t = {:g} s", m.time)});
     }

@@ -120,7 +120,7 @@ void refinementFigure(const RefinementAxis& axis, const std::vector<LevelResult>
     std::sort(t.rows.begin(), t.rows.end());
     writeCsvFile(t, dir / (name + ".csv"));
     renderGnuplot(dir, name,
-                  gnuplotPreamble(name + ".png", "H and L at the report time against the " + axis.symbol) +
+                  gnuplotPreamble(name, "H and L at the report time against the " + axis.symbol) +
                       fmt::format("set xlabel '{0} [{1}]; at 0 the Richardson extrapolation of the three "
                                   "finest'\nset ylabel '[cm]'\nset xrange [-0.1:*]\n",
                                   axis.symbol, axis.unit) +

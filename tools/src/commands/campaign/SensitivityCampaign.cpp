@@ -77,7 +77,7 @@ void tornado(const std::vector<Outcome>& outcomes, const fs::path& dir, const st
     }
     writeCsvFile(t, dir / (name + ".csv"));
     renderGnuplot(dir, name,
-                  gnuplotPreamble(name + ".png", "L (c = 0.5) over each parameter's range") +
+                  gnuplotPreamble(name, "L (c = 0.5) over each parameter's range") +
                       fmt::format("set ytics ({})\nset ytics noenhanced\nset xlabel 'L [cm]'\n"
                                   "set yrange [-1:{}]\nset style fill solid 0.5\n",
                                   ytics, sorted.size()) +

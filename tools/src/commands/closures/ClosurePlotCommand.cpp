@@ -29,7 +29,7 @@ void figure1a(const fs::path& dir, const gc::closures::ResponseTimeParameters& p
     writeCsvFile(responseTimeOverConcentration(linearRange(0.001, 0.6, 600), 0.1, p),
                  dir / "fig1a_taup_vs_c.csv");
     renderGnuplot(dir, "fig1a_taup_vs_c",
-                  gnuplotPreamble("fig1a_taup_vs_c.png", "(a) Re_p = 0.1") +
+                  gnuplotPreamble("fig1a_taup_vs_c", "(a) Re_p = 0.1") +
                       "set logscale y\nset format y '10^{%L}'\n"
                       "set xlabel 'c, solid volume fraction [-]'\n"
                       "set ylabel 'τ_p^* = τ_p ν_f ρ_f / (d^2 ρ_s) [-]'\n"
@@ -41,7 +41,7 @@ void figure1b(const fs::path& dir, const gc::closures::ResponseTimeParameters& p
     writeCsvFile(responseTimeOverReynolds(0.5, logRange(0.01, 10.0, 200), p),
                  dir / "fig1b_taup_vs_rep.csv");
     renderGnuplot(dir, "fig1b_taup_vs_rep",
-                  gnuplotPreamble("fig1b_taup_vs_rep.png", "(b) c = 0.5") +
+                  gnuplotPreamble("fig1b_taup_vs_rep", "(b) c = 0.5") +
                       "set logscale xy\nset format y '10^{%L}'\nset format x '10^{%L}'\n"
                       "set xlabel 'Re_p = |u^f - u^s| d / ν_f [-]'\n"
                       "set ylabel 'τ_p^* [-]'\nset key bottom left box opaque\n" +
@@ -53,7 +53,7 @@ void figureC1(const fs::path& dir, const gc::closures::ResponseTimeParameters& p
                  dir / "figC1_cr_vs_rep.csv");
     renderGnuplot(
         dir, "figC1_cr_vs_rep",
-        gnuplotPreamble("figC1_cr_vs_rep.png",
+        gnuplotPreamble("figC1_cr_vs_rep",
                         fmt::format("c_r of Eq. (28), a_E = {:g}, b_E = {:g}", p.aE, p.bE)) +
             "set logscale x\n"
             "set xlabel 'Re_p [-]'\nset ylabel 'c_r [-]'\nset yrange [0:0.6]\n"
