@@ -18,10 +18,10 @@ struct NamedModel {
 };
 
 constexpr NamedModel kModels[] = {
-    {"rz", ResponseTimeModel::RichardsonZaki, "Eq. 23"},
-    {"engelund", ResponseTimeModel::Engelund, "Eq. 24"},
-    {"new", ResponseTimeModel::LeeHuang, "Eq. 27"},
-    {"c1", ResponseTimeModel::LeeHuangPiecewise, "Eq. C.1"},
+    {"rz", ResponseTimeModel::RichardsonZaki, "Eq. (23)"},
+    {"engelund", ResponseTimeModel::Engelund, "Eq. (24)"},
+    {"new", ResponseTimeModel::LeeHuang, "Eq. (27)"},
+    {"c1", ResponseTimeModel::LeeHuangPiecewise, "Eq. (C.1)"},
 };
 
 const NamedModel& entryOf(ResponseTimeModel model) {
@@ -83,7 +83,7 @@ double tauPStarEngelund(double c, double Re, double aE, double bE) {
 }
 
 double tauPStarCamenen(double c, double Re, const ResponseTimeParameters& p) {
-    // Eq. (26): Camenen's hindrance (Eq. 25) in place of Eq. (19)
+    // Eq. (26): Camenen's hindrance (Eq. (25)) in place of Eq. (19)
     const double hindrance = std::pow(std::max(1.0 - c / p.cm, 0.0), p.cm);
     return std::pow(1.0 - c, p.n - 3.0) * hindrance / settlingDragDenominator(Re);
 }

@@ -9,7 +9,7 @@ namespace gc::closures {
 double dragCoefficient(double Re);
 
 // Terminal velocity of one grain in still fluid, Eq. (21), with C_d taken
-// at Re_s = w_s d / nu_f (Eq. 22): the implicit equation is solved by
+// at Re_s = w_s d / nu_f (Eq. (22)): the implicit equation is solved by
 // bisection, to a relative tolerance of 1e-13.
 double terminalVelocity(const Material& m);
 

@@ -33,7 +33,7 @@ double elasticPressureDerivative(double c, const ModelParameters& p) {
 double elasticConcentration(double pse, const ModelParameters& p) {
     if (!(pse > 0.0)) return p.c0;
     if (pse > elasticPressure(p.crcp, p)) {
-        throw std::domain_error("elasticConcentration: p_se above its value at c_rcp (Eq. 13)");
+        throw std::domain_error("elasticConcentration: p_se above its value at c_rcp (Eq. (13))");
     }
     // Eq. (13) increases monotonically on [c_o, c_rcp]: bisection to round-off.
     double lo = p.c0, hi = p.crcp;
@@ -45,7 +45,7 @@ double elasticConcentration(double pse, const ModelParameters& p) {
 }
 
 double rheologicalPressure(double c, double D, const ModelParameters& p, const Material& m) {
-    if (!(c < p.cc)) throw std::domain_error("rheologicalPressure: c must be < c_c (Eq. 16)");
+    if (!(c < p.cc)) throw std::domain_error("rheologicalPressure: c must be < c_c (Eq. (16))");
     // Eq. (16)
     const double gap = p.cc - c;
     return 2.0 * p.b * p.b * c / (gap * gap)
@@ -90,7 +90,7 @@ double steadyShearConcentration(double I, const ModelParameters& p) {
 }
 
 double viscoPlasticViscosity(double psr, double pse, double eta, double D, const Material& m) {
-    if (!(D > 0.0)) throw std::domain_error("viscoPlasticViscosity: D must be > 0 (Eq. 17)");
+    if (!(D > 0.0)) throw std::domain_error("viscoPlasticViscosity: D must be > 0 (Eq. (17))");
     return (psr + pse) * eta / (2.0 * m.rhoS * D);  // Eq. (17)
 }
 
@@ -104,7 +104,7 @@ double turbulenceCorrelation(double tauP, double k, double epsilon, double tauC)
     const double tau = std::min(tauL, tauC);
     if (std::isinf(tau)) return 1.0;
     // 1 / (1 + tau_p / tau), written so that the huge tau_p of a grain-free
-    // cell (Eq. 24 at c = 0) cannot overflow
+    // cell (Eq. (24) at c = 0) cannot overflow
     return tau / (tau + tauP);
 }
 

@@ -1,5 +1,5 @@
 // Pressure and viscosity of the solid phase (Sect. 2.2) and the
-// turbulence correlation coefficient alpha (Eq. 7).
+// turbulence correlation coefficient alpha (Eq. (7)).
 //
 // D is the second invariant of the solid strain rate, D = sqrt(D_ij D_ij / 2):
 // in simple shear with rate gamma, D = gamma / 2, so that I_i = 2 d D /

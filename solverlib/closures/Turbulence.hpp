@@ -1,4 +1,4 @@
-// The fluid's low-Reynolds-number k-epsilon model (Sect. 2.1, Eqs. 5-6):
+// The fluid's low-Reynolds-number k-epsilon model (Sect. 2.1, Eqs. (5)-(6)):
 // Launder & Sharma (1974) in the "epsilon tilde" form, with the paper's
 // particle terms. Plain functions of doubles, shared by the solver's model
 // (fluidTurbulence/LaunderSharma) and the tests.

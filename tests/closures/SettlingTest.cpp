@@ -48,7 +48,7 @@ TEST(TerminalVelocity, RejectsGrainsLighterThanFluid) {
 
 TEST(ResponseTime, Eq23IsEq18WithEq19AndEq21) {
     // Eq. (23) was derived from Eqs. (18)-(22) at Re_p = Re_s; recombine them
-    // independently (with the sign of Eq. 18 taken so that tau_p > 0).
+    // independently (with the sign of Eq. (18) taken so that tau_p > 0).
     const cl::Material m;
     const double ws = cl::terminalVelocity(m);
     const double Res = ws * m.d / m.nuF;

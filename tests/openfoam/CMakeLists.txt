@@ -107,7 +107,7 @@ add_test(NAME openfoam.bench.bothSolversRun
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke_test.sh ${GC_TEST_CASES})
 set_tests_properties(openfoam.bench.bothSolversRun PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)
 
-# The Launder-Sharma k-epsilon (Eqs. 5-6) against the analytic decay of
+# The Launder-Sharma k-epsilon (Eqs. (5)-(6)) against the analytic decay of
 # homogeneous turbulence, and its particle damping against the ODEs.
 add_test(NAME openfoam.solver.turbulenceDecay
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/turbulence_decay_test.sh

@@ -241,7 +241,7 @@ TEST(GranularRheology, FilmFrictionIsTheCoulombStressOfTheFilmsLoad) {
             << "face " << facei;
         EXPECT_LT(nu, kNuMax) << "the test must not sit on the cap";
 
-        // Its stress is eta(I) times the film's load (with Eq. 16's part)
+        // Its stress is eta(I) times the film's load (with Eq. (16)'s part)
         const double D = 0.5 * kShear;
         const double psr = cl::rheologicalPressure(c, D, params, material);
         const double eta = cl::frictionCoefficientAt(c, load / c + psr, D, params, material);

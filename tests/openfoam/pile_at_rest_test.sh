@@ -5,7 +5,7 @@
 # eta_1 = 0.7 and nuMax = 100. On the grid the toe ends in a block one cell
 # high whose riser is pushed out with its centre's c p_se while the bed
 # holds it with eta_1 times 1.5 times that (the load extrapolated to the
-# bed, Eq. 17 on the bed faces): it can hold only if eta_1 > 2/3; and below
+# bed, Eq. (17) on the bed faces): it can hold only if eta_1 > 2/3; and below
 # its yield stress the pile creeps as a fluid of viscosity nuMax, which
 # carries the risers' grains into the empty cells beside them
 # (docs/numerics.md, "Static pile"). With both taken away, gravity, the

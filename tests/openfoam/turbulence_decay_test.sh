@@ -8,7 +8,7 @@
 # tank, away from the settling fronts, the drag correlation term
 # 2 rho_s c (1 - alpha) k / tau_p adds r k to the k and C_e3 r epsilon to the
 # epsilon equation, r = 2 rho_s c (1 - alpha) / (tau_p rho_f (1 - c)),
-# alpha = 1 / (1 + tau_p / (0.165 k / epsilon)) (Eq. 7): k(0.5 s) against
+# alpha = 1 / (1 + tau_p / (0.165 k / epsilon)) (Eq. (7)): k(0.5 s) against
 # the same ODEs integrated here with the solver's tau_p.
 # Usage: turbulence_decay_test.sh <case2-loose spec> <work dir>
 set -euo pipefail

@@ -18,7 +18,7 @@ Description
         f = c (rho_s - rho_f) g - c grad p_d + K (u_f - u_s)
 
     with f the solver's force per unit volume on the grains from gravity
-    and the fluid (Eq. 4 without the solid stress and inertia) and h the
+    and the fluid (Eq. (4) without the solid stress and inertia) and h the
     cell's thickness along gravity. A suspension whose weight the drag
     carries, or a layer liquefied by its pore pressure, has f . g_hat = 0
     and loads nothing. A film cell passes its L down to the cell below; a

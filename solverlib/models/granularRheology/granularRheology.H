@@ -7,9 +7,9 @@ Class
 Description
     Pressure and viscosity of the solid phase (Sect. 2.2 of Lee & Huang), as
     cell fields evaluated with the shared closures: elastic pressure p_se
-    (Eq. 13) and its stiffness d(c p_se)/dc, rheological pressure p_sr
-    (Eq. 16) and the visco-plastic viscosity nu_sv (Eq. 17) with eta(I)
-    (Eq. 14). Laminar: the turbulent parts p_st, nu_st (Eqs. 11, 12) are zero.
+    (Eq. (13)) and its stiffness d(c p_se)/dc, rheological pressure p_sr
+    (Eq. (16)) and the visco-plastic viscosity nu_sv (Eq. (17)) with eta(I)
+    (Eq. (14)). Laminar: the turbulent parts p_st, nu_st (Eqs. (11), (12)) are zero.
 
     On the faces of no-slip walls of the solid (the bed), nu_sv is Eq. (17)
     evaluated at the wall face: with the shear rate of the wall face (the

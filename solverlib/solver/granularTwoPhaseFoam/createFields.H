@@ -146,7 +146,7 @@ surfaceScalarField phisNonElastic
     phis
 );
 
-// Fluid turbulence (Eqs. 5-7, 11, 12): laminar unless granularProperties
+// Fluid turbulence (Eqs. (5)-(7), (11), (12)): laminar unless granularProperties
 // selects a model
 autoPtr<fluidTurbulence> turbulence
 (

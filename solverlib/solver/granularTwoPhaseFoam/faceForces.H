@@ -20,7 +20,7 @@ const surfaceScalarField elasticForces
 const surfaceScalarField dispersion(turbulence->dispersion(tauP));
 
 // Without the pore pressure: the parts pEqn.H keeps explicit. The solid
-// pressure is p_sr + p_se + p_st (Eqs. 16, 13, 11).
+// pressure is p_sr + p_se + p_st (Eqs. (16), (13), (11)).
 const surfaceScalarField solidBodyForces
 (
     "solidBodyForces",

@@ -13,7 +13,7 @@ Description
     (11), (12): laminar or the Launder-Sharma k-epsilon, runtime-selectable.
 
     Per time step, iterated PIMPLE-style (docs/numerics.md):
-      1. solid mass (Eq. 3) with the elastic pressure implicit in c,
+      1. solid mass (Eq. (3)) with the elastic pressure implicit in c,
       2. closures at the new state,
       3. momentum matrices of both phases without drag and face forces,
          and the mixture predictor (viscous operator implicit),

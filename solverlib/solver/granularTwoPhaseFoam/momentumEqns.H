@@ -2,7 +2,7 @@
 // the drag exchange, the pore-pressure gradient, gravity and the solid
 // pressure: those act on faces in pEqn.H, where the drag is made implicit
 // for both phases at once (partial elimination). Fluid stress with the
-// eddy viscosity nu_ft, solid stress with nu_s = nu_sv + nu_st (Eq. 12).
+// eddy viscosity nu_ft, solid stress with nu_s = nu_sv + nu_st (Eq. (12)).
 
 const volScalarField cEff("cEff", max(c, cResidual));
 const volScalarField alphaF("alphaF", 1 - c);

@@ -1,7 +1,7 @@
 // Pore pressure and face fluxes. With the drag eliminated on faces
 // (faceCoefficients.H), the flux of each phase is linear in snGrad(p_d);
 // the mixture flux c u_s + (1 - c) u_f must be divergence-free (sum of
-// Eqs. 1 and 3 for incompressible phases), which gives the pressure
+// Eqs. (1) and (3) for incompressible phases), which gives the pressure
 // equation (SIMPLEC with the mixture predictor of momentumEqns.H). Cell
 // velocities are reconstructed from the face fluxes.
 {

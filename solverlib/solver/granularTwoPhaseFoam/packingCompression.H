@@ -9,7 +9,7 @@ Description
     to clear fluid narrow, added to the solid mass equation, Eq. (3). It is
     numerical, not part of the paper's model, and off by default: grains
     below c_o at a packing's face have no elastic pressure and no Coulomb
-    friction (Eqs. 13, 17) and fall with the fluid, and the zone they fall
+    friction (Eqs. (13), (17)) and fall with the fluid, and the zone they fall
     in is a fixed number of cells wide, so a coarse grid's face erodes
     faster (docs/numerics.md, "Why the coarse column sheds more"; what the
     flux does to Cases 2 and 3: "Compressing the face zone").

@@ -18,7 +18,7 @@ Table responseTimeOverConcentration(const std::vector<double>& c, double Re,
 Table responseTimeOverReynolds(double c, const std::vector<double>& Re,
                                const closures::ResponseTimeParameters& p);
 
-// Columns Re_p, c_r_lower, c_r_upper (Eq. 28): c_r_upper is c_r, c_r_lower
+// Columns Re_p, c_r_lower, c_r_upper (Eq. (28)): c_r_upper is c_r, c_r_lower
 // the root next below it, NaN where Eq. (28) has a single root.
 Table criticalConcentrationOverReynolds(const std::vector<double>& Re,
                                         const closures::ResponseTimeParameters& p);

@@ -15,7 +15,7 @@ Description
     removed from k and, times C_e3 epsilon / k, from epsilon.
 
     Diffusion is nu + nu_ft / sigma_c for both k and epsilon: the paper
-    writes the turbulent part with sigma_c (Eqs. 5-6) and keeps Launder and
+    writes the turbulent part with sigma_c (Eqs. (5)-(6)) and keeps Launder and
     Sharma's molecular part. The -2/3 rho_f k I of T^f is left in the pore
     pressure, as usual.
 

@@ -9,9 +9,9 @@ Description
     of Lee & Huang): the eddy viscosity nu_ft in the fluid stress T^f, the
     turbulent dispersion -(rho_s / tau_p) (1 - c) nu_ft / sigma_c grad c of
     Eqs. (2) and (4), and, through the correlation alpha of Eq. (7), the
-    turbulent solid pressure p_st = 2/3 rho_s alpha k (Eq. 11) and viscosity
-    nu_st = alpha nu_ft (Eq. 12). Models are runtime-selectable: laminar
-    (no turbulence) and LaunderSharma (Eqs. 5-6).
+    turbulent solid pressure p_st = 2/3 rho_s alpha k (Eq. (11)) and viscosity
+    nu_st = alpha nu_ft (Eq. (12)). Models are runtime-selectable: laminar
+    (no turbulence) and LaunderSharma (Eqs. (5)-(6)).
 
     tau_c, the collision time scale of Eq. (7), is not given by the paper;
     the coefficient tauC (default 1e30 s: collisions never limit) sets it.

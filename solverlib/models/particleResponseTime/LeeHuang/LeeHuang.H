@@ -5,8 +5,8 @@ Class
     Foam::particleResponseTimeModels::LeeHuang
 
 Description
-    The new model: Camenen's hindered settling (Eq. 26) up to the upper
-    root c_r of Eq. (28), the Engelund limiter (Eq. 24) above it.
+    The new model: Camenen's hindered settling (Eq. (26)) up to the upper
+    root c_r of Eq. (28), the Engelund limiter (Eq. (24)) above it.
 
     Reference: Lee & Huang, two-phase model for submarine granular flows,
     Eqs. (26)-(28).

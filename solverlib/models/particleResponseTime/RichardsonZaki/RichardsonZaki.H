@@ -6,7 +6,7 @@ Class
 
 Description
     Richardson & Zaki (1954) hindered settling: tau_p from the terminal
-    velocity of one grain (Eqs. 21-22) with the correction (1 - c)^n (Eq. 19).
+    velocity of one grain (Eqs. (21)-(22)) with the correction (1 - c)^n (Eq. (19)).
 
     Reference: Lee & Huang, two-phase model for submarine granular flows,
     Eq. (23).

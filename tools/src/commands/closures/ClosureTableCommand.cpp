@@ -59,7 +59,7 @@ int table(const Args& args, Context& ctx) {
     std::string out;
     po::options_description desc("options");
     desc.add_options()
-        ("quantity", po::value(&o.quantity)->default_value(o.quantity), "taup (tau_p* of every model) or cr (roots of Eq. 28)")
+        ("quantity", po::value(&o.quantity)->default_value(o.quantity), "taup (tau_p* of every model) or cr (roots of Eq. (28))")
         ("vary", po::value(&o.vary)->default_value(o.vary), "the variable of the range: c or rep")
         ("from", po::value(&o.from)->default_value(o.from), "first value of the range")
         ("to", po::value(&o.to)->default_value(o.to), "last value of the range")

@@ -18,7 +18,7 @@ int taup(const Args& args, Context& ctx) {
     cl::ResponseTimeParameters p;
     po::options_description desc("options");
     desc.add_options()
-        ("model", po::value(&modelName)->required(), "tau_p model: rz (Eq. 23), engelund (Eq. 24), new (Eq. 27), c1 (Eq. C.1)")
+        ("model", po::value(&modelName)->required(), "tau_p model: rz (Eq. (23)), engelund (Eq. (24)), new (Eq. (27)), c1 (Eq. (C.1))")
         ("c", po::value(&c)->required(), "solid volume fraction, 0 <= c < 1")
         ("rep", po::value(&Re)->required(), "particle Reynolds number Re_p >= 0")
         ("json", "print JSON");
