@@ -30,20 +30,18 @@ void renderGnuplot(const std::filesystem::path& dir, const std::string& name,
     }
     const auto scriptPath = dir / (name + ".gp");
     const auto log = dir / (name + ".gnuplot.log");
-    const std::string png = name + ".png";
-    const std::string tmp = ".tmp-" + png;
+    const auto png = dir / (name + ".png");
+    const auto tmp = temporaryFor(png);
     writeFileAtomically(scriptPath, script);
     std::filesystem::remove(log);
     const auto result = runProcess(
-        {program, "-e", fmt::format("outfile = '{}'", tmp), scriptPath.filename().string()}, dir, log);
-    std::error_code ec;
+        {program, "-e", fmt::format("outfile = '{}'", tmp.filename().string()), scriptPath.filename().string()},
+        dir, log);
     if (result.exitCode != 0) {
-        std::filesystem::remove(dir / tmp, ec);
-        throw Failure(fmt::format("gnuplot failed on {} (exit {}):\n{}", scriptPath.string(),
-                                  result.exitCode, tailOfFile(log, 10)));
+        abandonWrite(tmp, png, fmt::format("gnuplot failed on {} (exit {}):\n{}", scriptPath.string(),
+                                           result.exitCode, tailOfFile(log, 10)));
     }
-    std::filesystem::rename(dir / tmp, dir / png, ec);
-    if (ec) throwWriteFailure(dir / png, ec.message());
+    replaceWith(tmp, png);
     std::filesystem::remove(log);
 }
 

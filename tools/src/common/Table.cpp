@@ -74,7 +74,7 @@ bool writeAndSync(int fd, const std::string& text) {
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text) {
     // Written beside the target, synced, then renamed over it: a reader, a
     // crash or a full disk sees the old file or the new one, never a part.
-    const std::filesystem::path tmp = path.string() + ".tmp";
+    const std::filesystem::path tmp = temporaryFor(path);
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     bool ok = fd >= 0 && writeAndSync(fd, text);
     int error = errno;
@@ -82,16 +82,22 @@ void writeFileAtomically(const std::filesystem::path& path, const std::string& t
         ok = false;  // a full disk may only show at close
         error = errno;
     }
-    std::error_code ec;
-    if (ok) std::filesystem::rename(tmp, path, ec);
-    if (!ok || ec) {
-        const std::string reason = ok ? ec.message() : std::strerror(error);
-        std::filesystem::remove(tmp, ec);
-        throwWriteFailure(path, reason);
-    }
+    if (!ok) abandonWrite(tmp, path, std::strerror(error));
+    replaceWith(tmp, path);
 }
 
-void throwWriteFailure(const std::filesystem::path& path, const std::string& reason) {
+std::filesystem::path temporaryFor(const std::filesystem::path& path) { return path.string() + ".tmp"; }
+
+void replaceWith(const std::filesystem::path& temporary, const std::filesystem::path& path) {
+    std::error_code ec;
+    std::filesystem::rename(temporary, path, ec);
+    if (ec) abandonWrite(temporary, path, ec.message());
+}
+
+void abandonWrite(const std::filesystem::path& temporary, const std::filesystem::path& path,
+                  const std::string& reason) {
+    std::error_code ec;
+    std::filesystem::remove(temporary, ec);
     throw Failure(fmt::format("cannot write {}: {}{}", path.string(), reason,
                               std::filesystem::exists(path) ? " (the previous file is kept)" : ""));
 }

@@ -26,9 +26,15 @@ void writeCsvFile(const Table& table, const std::filesystem::path& path);
 // reason, removes the temporary file and leaves the previous `path` as it was.
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 
-// The Failure of a write to `path` that did not happen, with its reason and
-// whether the previous `path` is still there; for every atomic writer.
-[[noreturn]] void throwWriteFailure(const std::filesystem::path& path, const std::string& reason);
+// The pieces of every atomic write (text, HDF5, figures, videos): the file is
+// filled under temporaryFor(path), then moved over `path` by replaceWith;
+// a write that failed is dropped by abandonWrite. Both throw Failure ("cannot
+// write <path>: <reason>", and whether the previous file is kept), having
+// removed the temporary file.
+std::filesystem::path temporaryFor(const std::filesystem::path& path);
+void replaceWith(const std::filesystem::path& temporary, const std::filesystem::path& path);
+[[noreturn]] void abandonWrite(const std::filesystem::path& temporary, const std::filesystem::path& path,
+                               const std::string& reason);
 
 // The whole file as text; empty when it cannot be read.
 std::string readTextFile(const std::filesystem::path& path);

@@ -115,8 +115,8 @@ void drawAnimation(const FieldFigureRequest& r, const fs::path& video, int frame
     requireProgram("ffmpeg", "the animation needs ffmpeg (Debian package ffmpeg; scripts/setup installs it)");
     const auto frames = runFigureScript(r, {"--animate"});
     if (frames.empty()) throw Failure(fmt::format("{}: no frame drawn", r.run.string()));
-    // Written beside the target and renamed: a killed encoding leaves no half video.
-    const fs::path tmp = video.parent_path() / (".tmp-" + video.filename().string());
+    // Encoded beside the target and renamed: a killed encoding leaves no half video.
+    const fs::path tmp = temporaryFor(video);
     const fs::path log = r.out / "ffmpeg.log";
     const auto result = runProcess(
         {"ffmpeg", "-y", "-loglevel", "error", "-framerate", std::to_string(framesPerSecond), "-i",
@@ -124,12 +124,9 @@ void drawAnimation(const FieldFigureRequest& r, const fs::path& video, int frame
          "-c:v", "libx264", "-pix_fmt", "yuv420p", "-f", "mp4", fs::absolute(tmp).string()},
         r.out, log);
     if (result.exitCode != 0) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throw Failure(fmt::format("ffmpeg failed encoding {} (exit {}):\n{}", video.string(), result.exitCode,
-                                  tailOfFile(log, 12)));
+        abandonWrite(tmp, video, fmt::format("ffmpeg failed (exit {}):\n{}", result.exitCode, tailOfFile(log, 12)));
     }
-    fs::rename(tmp, video);
+    replaceWith(tmp, video);
 }
 
 std::vector<ReportFieldFigure> reportFieldFigures(const fs::path& run, const std::string& name,

@@ -105,22 +105,17 @@ void writeProfiles(Hdf5File& h5, const RunResults& r) {
 
 void extractRun(const fs::path& caseDir, const fs::path& out) {
     const RunResults results = readRunResults(caseDir);
-    const fs::path tmp = out.string() + ".tmp";
+    const fs::path tmp = temporaryFor(out);
     try {
-        {
-            Hdf5File h5(tmp, Hdf5File::Mode::Create);
-            writeRunInfo(h5, caseDir);
-            writeParameters(h5, caseDir);
-            writeDiagnostics(h5, results);
-            writeProfiles(h5, results);
-        }
-        fs::rename(tmp, out);
+        Hdf5File h5(tmp, Hdf5File::Mode::Create);
+        writeRunInfo(h5, caseDir);
+        writeParameters(h5, caseDir);
+        writeDiagnostics(h5, results);
+        writeProfiles(h5, results);
     } catch (const std::exception& e) {
-        // The previous results.h5, if any, stays whole; the partial file goes.
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throwWriteFailure(out, e.what());
+        abandonWrite(tmp, out, e.what());  // the previous results.h5, if any, stays whole
     }
+    replaceWith(tmp, out);
 }
 
 }  // namespace gc
