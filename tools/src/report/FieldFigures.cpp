@@ -129,8 +129,9 @@ void drawAnimation(const FieldFigureRequest& r, const fs::path& video, int frame
     replaceWith(tmp, video);
 }
 
-std::vector<ReportFieldFigure> reportFieldFigures(const fs::path& run, const std::string& name,
-                                            const std::vector<MeasuredSeries>& profiles, const fs::path& reportDir) {
+std::vector<FieldFigure> reportFieldFigures(const fs::path& run, const std::string& name,
+                                            const std::vector<MeasuredSeries>& profiles,
+                                            const fs::path& reportDir) {
     if (!hasWrittenTimes(run)) return {};
     FieldFigureRequest request;
     request.run = run;
@@ -138,10 +139,8 @@ std::vector<ReportFieldFigure> reportFieldFigures(const fs::path& run, const std
     request.title = name;
     request.surfaces = profiles;
     for (const auto& s : profiles) request.times.push_back(s.time);
-    std::vector<ReportFieldFigure> figures;
-    for (const auto& f : drawFieldFigures(request)) {
-        figures.push_back({fs::relative(f.png, reportDir).string(), f.time});
-    }
+    auto figures = drawFieldFigures(request);
+    for (auto& f : figures) f.png = fs::relative(f.png, reportDir);
     return figures;
 }
 

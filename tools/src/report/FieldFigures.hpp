@@ -42,17 +42,10 @@ std::vector<FieldFigure> drawFieldFigures(const FieldFigureRequest& request);
 // the frames), one colour scale, the time in each frame's title. Needs ffmpeg.
 void drawAnimation(const FieldFigureRequest& request, const std::filesystem::path& video, int framesPerSecond);
 
-// One field figure of a report: its PNG relative to the report's folder,
-// and the time it shows.
-struct ReportFieldFigure {
-    std::string file;
-    double time = 0;
-};
-
 // A report's field figures of one run: at the times of `profiles` (drawn
-// over them), into <reportDir>/fields-<name>/. None for a run that ended
-// before its first write.
-std::vector<ReportFieldFigure> reportFieldFigures(const std::filesystem::path& run, const std::string& name,
+// over them), into <reportDir>/fields-<name>/, their PNGs relative to
+// reportDir. None for a run that ended before its first write.
+std::vector<FieldFigure> reportFieldFigures(const std::filesystem::path& run, const std::string& name,
                                             const std::vector<MeasuredSeries>& profiles,
                                             const std::filesystem::path& reportDir);
 

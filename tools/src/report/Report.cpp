@@ -234,7 +234,7 @@ void writeReport(const std::vector<ReportedRun>& runs,
         }
         for (const auto& f : run.fieldFigures) {
             md += fmt::format("![{}: p_d and the contours c = 0.1, 0.5 at t = {:g} s]({})\n\n", run.name, f.time,
-                              f.file);
+                              f.png.string());
         }
         if (!run.animation.empty()) {
             md += fmt::format("The collapse as a video, one frame per written time: [{}]({})\n\n", run.animation,

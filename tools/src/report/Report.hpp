@@ -22,7 +22,7 @@ struct ReportedRun {
     std::string setup;      // what was run (describeRun)
     RunResults results;
     std::vector<Check> checks;
-    std::vector<ReportFieldFigure> fieldFigures;
+    std::vector<FieldFigure> fieldFigures;  // their PNGs relative to the report's folder
     std::string animation;                  // its MP4, relative to the report's folder; empty: none
 };
 
