@@ -3,6 +3,7 @@
 add_library(gc_closures STATIC
     closures/Parameters.cpp
     closures/Settling.cpp
+    closures/SettledContacts.cpp
     closures/ResponseTime.cpp
     closures/SolidStress.cpp
     closures/Turbulence.cpp)

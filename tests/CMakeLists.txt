@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(closures_tests
     closures/ParametersTest.cpp
     closures/ResponseTimeTest.cpp
+    closures/SettledContactsTest.cpp
     closures/SettlingTest.cpp
     closures/SolidStressTest.cpp
     closures/TurbulenceTest.cpp)

@@ -7,6 +7,7 @@ add_library(granularCollapseModels SHARED
     fluidTurbulence/LaunderSharma/LaunderSharma.C
     granularProperties/granularProperties.C
     granularRheology/grainFilm.C
+    granularRheology/settledContacts.C
     granularRheology/granularRheology.C
     particleResponseTime/particleResponseTime/particleResponseTime.C
     particleResponseTime/particleResponseTime/particleResponseTimeNew.C

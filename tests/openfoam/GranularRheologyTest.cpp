@@ -250,3 +250,42 @@ TEST(GranularRheology, FilmFrictionIsTheCoulombStressOfTheFilmsLoad) {
     }
     EXPECT_EQ(horizontal, 6);
 }
+
+TEST(GranularRheology, SettledGrainsGainContactPressureAsTheyCompactAndLoseItUnderShear) {
+    Foam::fvMesh& mesh = bedMesh();
+    const cl::Material material;
+    const cl::ModelParameters params;
+    const char* on = "settledContacts { active yes; c_settled 0.5; }";
+    Foam::granularRheology settled(mesh, dictionaryFrom(on), material, gravity(material));
+    Foam::granularRheology paper(mesh, dictionaryFrom(""), material, gravity(material));
+    const auto correctAt = [&](Foam::granularRheology& rheology, const double (&rows)[3],
+                               double shear) {
+        BedFields f = bedFields(mesh, rows, Foam::Zero);
+        forAll(f.Us, celli) { f.Us[celli] = Foam::vector(shear * mesh.C()[celli].y(), 0, 0); }
+        f.Us.correctBoundaryConditions();
+        rheology.correct(f.c, f.Us, restingLoad(mesh, rows, material));
+    };
+
+    // At rest, below c_o: the bottom rows settle at 0.52, the top one is too loose
+    constexpr double kSettling[] = {0.52, 0.52, 0.45};
+    correctAt(settled, kSettling, 0);
+    const Foam::volScalarField& pse = settled.pse();
+    forAll(pse, celli) { EXPECT_EQ(pse[celli], 0) << "cell " << celli; }
+
+    // Compacted by 0.003 at rest: the pressure Eq. (13) gives 0.003 above c_o
+    constexpr double kCompacted[] = {0.523, 0.52, 0.45};
+    correctAt(settled, kCompacted, 0);
+    correctAt(paper, kCompacted, 0);
+    const double expected = cl::elasticPressure(0.553, params);
+    ASSERT_GT(expected, 10.0);
+    for (int celli = 0; celli < 3; ++celli) {
+        EXPECT_NEAR(pse[celli], expected, 1e-9 * expected) << "bottom row, cell " << celli;
+        EXPECT_EQ(pse[celli + 3], 0) << "middle row, cell " << celli;
+        EXPECT_EQ(pse[celli + 6], 0) << "loose top row, cell " << celli;
+        EXPECT_EQ(paper.pse()[celli], 0) << "Eq. (13) as written, cell " << celli;
+    }
+
+    // Sheared at 10 1/s (D = 5 1/s, above w(c)/d ~ 0.5 1/s): contacts broken
+    correctAt(settled, kCompacted, 10);
+    forAll(pse, celli) { EXPECT_EQ(pse[celli], 0) << "sheared, cell " << celli; }
+}

@@ -47,12 +47,12 @@ gc::closures::ModelParameters readModelParameters(const dictionary& dict);
 
 //- Validates closure parameters read from dict; a value out of range stops
 //- with a FatalIOError pointing at dict (file and keyword)
-template<class Params>
-void validateIn(const dictionary& dict, const Params& params)
+template<class... Params>
+void validateIn(const dictionary& dict, const Params&... params)
 {
     try
     {
-        gc::closures::validate(params);
+        gc::closures::validate(params...);
     }
     catch (const gc::closures::ParameterError& e)
     {

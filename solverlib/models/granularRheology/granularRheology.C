@@ -3,6 +3,7 @@
 #include "fvcGrad.H"
 #include "surfaceInterpolate.H"
 #include "zeroGradientFvPatchFields.H"
+#include "closures/SettledContacts.hpp"
 #include "closures/SolidStress.hpp"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -72,6 +73,7 @@ Foam::granularRheology::granularRheology
     DSmall_(dict.lookupOrDefault<scalar>("DSmall", 1e-6)),
     nuMax_(dict.lookupOrDefault<scalar>("nuMax", 1)),
     cGap_(dict.lookupOrDefault<scalar>("cGap", 1e-3)),
+    contacts_(mesh, dict, material_, params_),
     pse_(cellField(mesh, "pse", dimPressure, IOobject::AUTO_WRITE)),
     psr_(cellField(mesh, "psr", dimPressure, IOobject::AUTO_WRITE)),
     cPsePrime_(cellField(mesh, "cPsePrime", dimPressure)),
@@ -107,11 +109,14 @@ void Foam::granularRheology::correct
         sqrt(0.5*magSqr(symm(fvc::grad(Us)))
       + dimensionedScalar("DSmall2", dimless/sqr(dimTime), sqr(DSmall_)))
     );
+    contacts_.correct(c, D);
+    const volScalarField& onset = contacts_.onset();
     forAll(c, i)
     {
         const scalar ci = max(c[i], scalar(0));
-        pse_[i] = cl::elasticPressure(ci, params_);                      // Eq. (13)
-        cPsePrime_[i] = pse_[i] + ci*cl::elasticPressureDerivative(ci, params_);
+        pse_[i] = cl::settledElasticPressure(ci, onset[i], params_);     // Eq. (13)
+        cPsePrime_[i] =
+            pse_[i] + ci*cl::settledElasticPressureDerivative(ci, onset[i], params_);
         psr_[i] = rheologicalPressure(ci, D[i]);
         nus_[i] = viscosity(ci, pse_[i], psr_[i], D[i]);
     }

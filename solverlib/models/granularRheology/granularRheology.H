@@ -27,6 +27,9 @@ Description
     it exceeds the interpolated viscosity, and to the motion across
     gravity only (docs/numerics.md, "Partly filled cells").
 
+    With the settled-contacts option on, Eq. (13) is evaluated from the
+    onset c* at which each cell's grains came to rest (settledContacts).
+
     Regularisation (docs/numerics.md): D -> sqrt(D^2 + DSmall^2) in Eqs.
     (16)-(17), nu_sv capped at nuMax, and c capped at c_c - cGap in Eq. (16),
     whose (c_c - c)^-2 is singular at c_c.
@@ -37,6 +40,7 @@ Usage
     DSmall  1e-6;   // [1/s]
     nuMax   1;      // [m2/s]
     cGap    1e-3;   // Eq. (16) is evaluated at min(c, c_c - cGap)
+    settledContacts { active no; c_settled 0.5; }   // optional
     \endverbatim
 
 SourceFiles
@@ -50,6 +54,7 @@ SourceFiles
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "grainFilm.H"
+#include "settledContacts.H"
 #include "closures/Parameters.hpp"
 
 namespace Foam
@@ -68,6 +73,10 @@ class granularRheology
         const scalar DSmall_;
         const scalar nuMax_;
         const scalar cGap_;
+
+        //- The onset of each cell's contact law: c_o, or where its grains
+        //- settled with the settled-contacts option on
+        settledContacts contacts_;
 
         //- Elastic pressure p_se, Eq. (13) [Pa]
         volScalarField pse_;

@@ -217,11 +217,13 @@ std::string granularProperties(const CaseSpec& s) {
         "    {}Coeffs {{ n {:.10g}; a_E {:.10g}; b_E {:.10g}; c_m {:.10g}; }}\n}}\n\n"
         "fluidTurbulence\n{{\n    type    {};\n    {}Coeffs {{ tauC {:.10g}; }}\n}}\n\n"
         "DSmall      {:.10g};\nnuMax       {:.10g};\ncGap        {:.10g};\ncResidual   {:.10g};\n"
-        "packingCompression      {:.10g};\npackingCompressionCells {};\n",
+        "packingCompression      {:.10g};\npackingCompressionCells {};\n\n"
+        "settledContacts\n{{\n    active      {};\n    c_settled   {:.10g};\n}}\n",
         s.material.rhoF, s.material.nuF, s.material.rhoS, s.material.d, m.a, m.b, m.I0, m.eta1,
         m.eta2, m.c0, m.cc, m.crcp, m.K, m.chi, m.Ce3, m.sigmaC, type, type, m.tauP.n, m.tauP.aE,
         m.tauP.bE, m.tauP.cm, s.turbulence.model, s.turbulence.model, s.turbulence.tauC,
-        r.DSmall, r.nuMax, r.cGap, r.cResidual, r.packingCompression, r.packingCompressionCells);
+        r.DSmall, r.nuMax, r.cGap, r.cResidual, r.packingCompression, r.packingCompressionCells,
+        s.settledContacts.active == 1 ? "yes" : "no", s.settledContacts.cSettled);
 }
 
 // Launder-Sharma: k = epsilon tilde = 0 on no-slip walls (small values, as

@@ -53,6 +53,12 @@ struct CaseSpec {
         double packingCompression = 0.0;     // C of the face-zone compression; 0: off
         int packingCompressionCells = 4;     // its reach beyond a packed cell
     } regularisation;
+    // Contacts of grains that come to rest below c_o (docs/physics.md,
+    // "Settled contacts"); not the paper's model, off by default.
+    struct SettledContacts {
+        int active = 0;
+        double cSettled = 0.5;  // the loosest c at which grains at rest touch
+    } settledContacts;
     std::vector<double> bedProbes{0.02, 0.05, 0.075, 0.1, 0.15};
     struct Turbulence {
         std::string model = "laminar";  // laminar | LaunderSharma (Eqs. (5)-(6))

@@ -1,0 +1,37 @@
+#include "SettledContacts.hpp"
+
+#include "Settling.hpp"
+#include "SolidStress.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+namespace gc::closures {
+
+void validate(const SettledContactParameters& s, const ModelParameters& p) {
+    if (!(s.cSettled > 0.0 && s.cSettled < p.c0)) {
+        throw ParameterError("c_settled", s.cSettled, fmt::format("in (0, c_o = {:g})", p.c0));
+    }
+}
+
+double restShearRate(double ws, double n, double c, double d) {
+    return hinderedVelocity(ws, c, n) / d;  // Eq. (19) over one grain
+}
+
+double contactOnset(double previous, double c, double D, double Drest,
+                    const SettledContactParameters& s, const ModelParameters& p) {
+    if (D >= Drest || c < s.cSettled) return p.c0;
+    return std::min(previous, c);
+}
+
+// c* = c_o leaves c unchanged to the last bit: c + 0.
+double settledElasticPressure(double c, double onset, const ModelParameters& p) {
+    return elasticPressure(c + (p.c0 - onset), p);  // Eq. (13), shifted
+}
+
+double settledElasticPressureDerivative(double c, double onset, const ModelParameters& p) {
+    return elasticPressureDerivative(c + (p.c0 - onset), p);
+}
+
+}  // namespace gc::closures

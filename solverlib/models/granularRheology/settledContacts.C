@@ -1,0 +1,84 @@
+#include "settledContacts.H"
+#include "granularProperties.H"
+#include "zeroGradientFvPatchFields.H"
+#include "closures/Settling.hpp"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+const Foam::dictionary& optionDict(const Foam::dictionary& dict)
+{
+    static const Foam::dictionary off;
+    return dict.found("settledContacts") ? dict.subDict("settledContacts") : off;
+}
+
+gc::closures::SettledContactParameters readCoeffs(const Foam::dictionary& dict)
+{
+    gc::closures::SettledContactParameters coeffs;
+    coeffs.cSettled = dict.lookupOrDefault<Foam::scalar>("c_settled", coeffs.cSettled);
+    return coeffs;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::settledContacts::settledContacts
+(
+    const fvMesh& mesh,
+    const dictionary& dict,
+    const gc::closures::Material& material,
+    const gc::closures::ModelParameters& params
+)
+:
+    params_(params),
+    active_(optionDict(dict).lookupOrDefault<bool>("active", false)),
+    coeffs_(readCoeffs(optionDict(dict))),
+    ws_(gc::closures::terminalVelocity(material)),
+    n_(gc::closures::richardsonZakiExponent(gc::closures::settlingReynolds(material))),
+    d_(material.d),
+    onset_
+    (
+        IOobject
+        (
+            "cContactOnset",
+            mesh.time().timeName(),
+            mesh,
+            active_ ? IOobject::READ_IF_PRESENT : IOobject::NO_READ,
+            active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedScalar("c_o", dimless, params.c0),
+        zeroGradientFvPatchScalarField::typeName
+    )
+{
+    if (active_)
+    {
+        granularProperties::validateIn(optionDict(dict), coeffs_, params_);
+        Info<< "Settled contacts: on, c_settled " << coeffs_.cSettled << endl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::settledContacts::correct(const volScalarField& c, const scalarField& D)
+{
+    if (!active_)
+    {
+        return;
+    }
+    forAll(onset_, i)
+    {
+        const scalar ci = max(c[i], scalar(0));
+        const scalar Drest = gc::closures::restShearRate(ws_, n_, ci, d_);
+        onset_[i] = gc::closures::contactOnset(onset_[i], ci, D[i], Drest, coeffs_, params_);
+    }
+    onset_.correctBoundaryConditions();
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,97 @@
+/*---------------------------------------------------------------------------*\
+  granular-collapse: two-phase granular flow for OpenFOAM v1912
+-------------------------------------------------------------------------------
+Class
+    Foam::settledContacts
+
+Description
+    The concentration c* at which each cell's grains came to rest, the onset
+    of their contact law (docs/physics.md, "Settled contacts"; an option, not
+    part of the paper's model). Eq. (13) gives grains no contact pressure
+    below c_o; with the option on, grains at rest (D < w(c)/d, w the
+    hindered settling of Eq. (19)) at c_settled <= c < c_o keep the c they
+    settled at as c*, and granularRheology evaluates Eq. (13) from there,
+    p_se(c + c_o - c*). A shear faster than w(c)/d breaks the contacts (c*
+    back to c_o). Off, c* is c_o everywhere and Eq. (13) is the paper's.
+
+    c* is a history: it is written with the fields when the option is on
+    and read back on a restart (c_o where absent).
+
+Usage
+    In constant/granularProperties (absent: off):
+    \verbatim
+    settledContacts
+    {
+        active      yes;
+        c_settled   0.5;    // the loosest c at which grains at rest touch
+    }
+    \endverbatim
+
+SourceFiles
+    settledContacts.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef settledContacts_H
+#define settledContacts_H
+
+#include "volFields.H"
+#include "closures/Parameters.hpp"
+#include "closures/SettledContacts.hpp"
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class settledContacts Declaration
+\*---------------------------------------------------------------------------*/
+
+class settledContacts
+{
+    // Private data
+
+        const gc::closures::ModelParameters& params_;
+        const bool active_;
+        const gc::closures::SettledContactParameters coeffs_;
+
+        //- Terminal velocity of one grain (Eq. (21)) [m/s], the exponent
+        //- of Eq. (20) and the grain diameter [m]: the rest shear rate
+        const scalar ws_;
+        const scalar n_;
+        const scalar d_;
+
+        //- c*, the onset of each cell's contacts
+        volScalarField onset_;
+
+
+public:
+
+    // Constructors
+
+        //- On mesh, from the settledContacts sub-dictionary of dict
+        settledContacts
+        (
+            const fvMesh& mesh,
+            const dictionary& dict,
+            const gc::closures::Material& material,
+            const gc::closures::ModelParameters& params
+        );
+
+
+    // Member Functions
+
+        bool active() const { return active_; }
+
+        //- Updates c* from the concentration and the shear rate D [1/s]
+        void correct(const volScalarField& c, const scalarField& D);
+
+        //- c* of each cell
+        const volScalarField& onset() const { return onset_; }
+};
+
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
