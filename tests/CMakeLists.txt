@@ -21,7 +21,7 @@ add_executable(tools_tests tools/CaseSpecTest.cpp tools/CliTest.cpp tools/Compar
     tools/ExtractionTest.cpp tools/ExperimentsTest.cpp tools/ReportTest.cpp
     tools/GridConvergenceTest.cpp tools/SensitivityTest.cpp tools/SlurmTest.cpp tools/ValidationTest.cpp tools/BenchmarkTest.cpp
     tools/TimeDirectoriesTest.cpp tools/ProgressBoardTest.cpp tools/AtomicWriteTest.cpp tools/CaseLockTest.cpp tools/SpecFuzzTest.cpp
-    tools/GnuplotTest.cpp)
+    tools/GnuplotTest.cpp tools/GlobalSensitivityTest.cpp)
 target_link_libraries(tools_tests PRIVATE gc_pipeline GTest::gtest_main gc_warnings)
 target_include_directories(tools_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 target_compile_definitions(tools_tests PRIVATE

@@ -32,7 +32,9 @@ add_library(gc_pipeline STATIC
     src/report/Report.cpp
     src/studies/Benchmark.cpp
     src/studies/GridConvergence.cpp
+    src/studies/MorrisScreening.cpp
     src/studies/Sensitivity.cpp
+    src/studies/SobolIndices.cpp
     src/studies/TimeToSolution.cpp
     src/cli/Command.cpp
     src/cli/EngineOptions.cpp

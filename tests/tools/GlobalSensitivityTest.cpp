@@ -1,0 +1,184 @@
+// The global sensitivity estimators against functions whose indices are
+// known in closed form: a linear function (Morris), the Ishigami function
+// and Sobol's g-function (Morris ranking, Sobol indices).
+#include "studies/MorrisScreening.hpp"
+#include "studies/SobolIndices.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <numeric>
+#include <vector>
+
+using namespace gc;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Ishigami and Homma (1990), a = 7, b = 0.1, on [-pi, pi]^3
+double ishigami(const UnitPoint& u) {
+    const double x1 = kPi * (2 * u[0] - 1), x2 = kPi * (2 * u[1] - 1), x3 = kPi * (2 * u[2] - 1);
+    return std::sin(x1) + 7 * std::sin(x2) * std::sin(x2) + 0.1 * std::pow(x3, 4) * std::sin(x1);
+}
+
+struct Exact {
+    std::vector<double> first, total;
+};
+
+Exact ishigamiIndices() {
+    const double a = 7, b = 0.1, pi4 = std::pow(kPi, 4), pi8 = std::pow(kPi, 8);
+    const double V = a * a / 8 + b * pi4 / 5 + b * b * pi8 / 18 + 0.5;
+    const double V1 = 0.5 * std::pow(1 + b * pi4 / 5, 2), V2 = a * a / 8, V13 = 8 * b * b * pi8 / 225;
+    return {{V1 / V, V2 / V, 0}, {(V1 + V13) / V, V2 / V, V13 / V}};
+}
+
+const std::vector<double> kG{0, 1, 4.5, 9, 99, 99};
+
+// Sobol's g-function on [0, 1]^6
+double gFunction(const UnitPoint& u) {
+    double f = 1;
+    for (std::size_t i = 0; i < kG.size(); ++i) f *= (std::abs(4 * u[i] - 2) + kG[i]) / (1 + kG[i]);
+    return f;
+}
+
+Exact gIndices() {
+    std::vector<double> Vi;
+    for (const double a : kG) Vi.push_back(1 / (3 * (1 + a) * (1 + a)));
+    double product = 1;
+    for (const double v : Vi) product *= 1 + v;
+    const double V = product - 1;
+    Exact e;
+    for (const double v : Vi) {
+        e.first.push_back(v / V);
+        e.total.push_back(v * (product / (1 + v)) / V);
+    }
+    return e;
+}
+
+std::vector<std::vector<double>> alongTrajectories(const MorrisPlan& plan,
+                                                   const std::function<double(const UnitPoint&)>& f) {
+    std::vector<std::vector<double>> values;
+    for (const auto& trajectory : plan.trajectories) {
+        values.emplace_back();
+        for (const auto& x : trajectory) values.back().push_back(f(x));
+    }
+    return values;
+}
+
+SobolIndices sobolOf(int factors, int samples, const std::function<double(const UnitPoint&)>& f) {
+    const SaltelliPlan plan = saltelliPlan(factors, samples, 7);
+    std::vector<double> values;
+    for (const auto& x : plan.points()) values.push_back(f(x));
+    return sobolIndices(plan, values, 200, 11);
+}
+
+}  // namespace
+
+TEST(MorrisScreening, TrajectoriesMoveOneFactorByDeltaOnTheGrid) {
+    const MorrisPlan plan = morrisPlan(5, 20, 4, 1);
+    EXPECT_DOUBLE_EQ(plan.delta, 2.0 / 3.0);
+    ASSERT_EQ(plan.trajectories.size(), 20u);
+    for (std::size_t t = 0; t < plan.trajectories.size(); ++t) {
+        const auto& points = plan.trajectories[t];
+        ASSERT_EQ(points.size(), 6u);
+        std::vector<int> order = plan.order[t];
+        std::sort(order.begin(), order.end());
+        EXPECT_EQ(order, (std::vector<int>{0, 1, 2, 3, 4})) << "each factor moves once";
+        for (std::size_t j = 0; j + 1 < points.size(); ++j) {
+            for (int i = 0; i < 5; ++i) {
+                const double move = points[j + 1][i] - points[j][i];
+                EXPECT_NEAR(std::abs(move), i == plan.order[t][j] ? plan.delta : 0, 1e-15);
+                const double level = points[j + 1][i] * 3;
+                EXPECT_NEAR(level, std::round(level), 1e-12) << "on the 4-level grid";
+                EXPECT_GE(points[j + 1][i], 0);
+                EXPECT_LE(points[j + 1][i], 1 + 1e-15);
+            }
+        }
+    }
+}
+
+TEST(MorrisScreening, LinearFunctionHasItsSlopesAsMuStarAndNoSpread) {
+    const std::vector<double> slope{3, -2, 0.5, 0};
+    const MorrisPlan plan = morrisPlan(4, 10, 4, 3);
+    const auto values = alongTrajectories(plan, [&](const UnitPoint& x) {
+        return std::inner_product(x.begin(), x.end(), slope.begin(), 1.0);
+    });
+    const MorrisIndices m = morrisIndices(plan, values);
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_NEAR(m.muStar[i], std::abs(slope[i]), 1e-12);
+        EXPECT_NEAR(m.mu[i], slope[i], 1e-12);
+        EXPECT_NEAR(m.sigma[i], 0, 1e-12);
+        EXPECT_EQ(m.effects[i], 10);
+    }
+}
+
+TEST(MorrisScreening, RanksTheGFunctionsFactorsByTheirImportance) {
+    const MorrisPlan plan = morrisPlan(6, 60, 4, 5);
+    const MorrisIndices m = morrisIndices(plan, alongTrajectories(plan, gFunction));
+    // a = 0, 1, 4.5, 9, 99: importance falls with a
+    for (int i = 0; i + 1 < 5; ++i) EXPECT_GT(m.muStar[i], m.muStar[i + 1]) << "factor " << i;
+    EXPECT_LT(m.muStar[4], 0.02 * m.muStar[0]);
+    EXPECT_GT(m.sigma[0], 0.1 * m.muStar[0]) << "the g-function's factors interact";
+}
+
+TEST(MorrisScreening, FailedRunsDropOnlyTheirEffects) {
+    const MorrisPlan plan = morrisPlan(3, 4, 4, 9);
+    auto values = alongTrajectories(plan, ishigami);
+    values[2][1] = std::nan("");
+    const MorrisIndices m = morrisIndices(plan, values);
+    EXPECT_EQ(m.effects[plan.order[2][0]], 3) << "the step into the failed run";
+    EXPECT_EQ(m.effects[plan.order[2][1]], 3) << "the step out of it";
+    EXPECT_EQ(m.effects[plan.order[2][2]], 4);
+}
+
+TEST(SobolIndices, IshigamiFirstAndTotalIndices) {
+    const Exact exact = ishigamiIndices();
+    ASSERT_NEAR(exact.first[0], 0.3139, 1e-4);
+    ASSERT_NEAR(exact.total[2], 0.2437, 1e-4);
+    const SobolIndices s = sobolOf(3, 20000, ishigami);
+    EXPECT_EQ(s.rows, 20000);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(s.first[i].estimate, exact.first[i], 0.02) << "S_" << i + 1;
+        EXPECT_NEAR(s.total[i].estimate, exact.total[i], 0.02) << "S_T" << i + 1;
+        EXPECT_LT(s.first[i].low, s.first[i].high);
+        EXPECT_LT(s.first[i].high - s.first[i].low, 0.06);
+    }
+}
+
+TEST(SobolIndices, GFunctionIndicesLieInTheirBootstrapIntervals) {
+    const Exact exact = gIndices();
+    const SobolIndices s = sobolOf(6, 4000, gFunction);
+    int outside = 0;
+    for (int i = 0; i < 6; ++i) {
+        EXPECT_NEAR(s.first[i].estimate, exact.first[i], 0.04) << "S_" << i + 1;
+        EXPECT_NEAR(s.total[i].estimate, exact.total[i], 0.04) << "S_T" << i + 1;
+        outside += exact.first[i] < s.first[i].low || exact.first[i] > s.first[i].high;
+        outside += exact.total[i] < s.total[i].low || exact.total[i] > s.total[i].high;
+    }
+    // 95 % intervals: of 12, at most two may miss
+    EXPECT_LE(outside, 2);
+    EXPECT_GT(exact.total[0], exact.first[0]) << "x1 interacts";
+}
+
+TEST(SobolIndices, FailedRunsDropTheirRow) {
+    const SaltelliPlan plan = saltelliPlan(3, 50, 2);
+    ASSERT_EQ(plan.points().size(), 250u);
+    std::vector<double> values;
+    for (const auto& x : plan.points()) values.push_back(ishigami(x));
+    values[50 + 7] = std::nan("");   // B of row 7
+    values[150 + 9] = std::nan("");  // A_B^2 of row 9
+    EXPECT_EQ(sobolIndices(plan, values, 0, 1).rows, 48);
+}
+
+TEST(SobolIndices, ABTakesOneColumnFromB) {
+    const SaltelliPlan plan = saltelliPlan(4, 8, 3);
+    for (int i = 0; i < 4; ++i) {
+        for (int n = 0; n < 8; ++n) {
+            for (int j = 0; j < 4; ++j) {
+                EXPECT_EQ(plan.AB[i][n][j], j == i ? plan.B[n][j] : plan.A[n][j]);
+            }
+        }
+    }
+}
