@@ -31,6 +31,7 @@ add_library(gc_pipeline STATIC
     src/report/FieldFigures.cpp
     src/report/Report.cpp
     src/studies/Benchmark.cpp
+    src/studies/GlobalFactors.cpp
     src/studies/GridConvergence.cpp
     src/studies/MorrisScreening.cpp
     src/studies/Sensitivity.cpp
@@ -46,6 +47,7 @@ add_library(gc_pipeline STATIC
     src/commands/campaign/RefinementStudy.cpp
     src/commands/campaign/SensitivityCampaign.cpp
     src/commands/campaign/TimestepCampaign.cpp
+    src/commands/campaign/GlobalSensitivityCampaign.cpp
     src/commands/closures/ClosurePlotCommand.cpp
     src/commands/closures/ClosureTableCommand.cpp
     src/commands/closures/CriticalConcentrationCommand.cpp

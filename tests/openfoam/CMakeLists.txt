@@ -90,6 +90,9 @@ set_tests_properties(openfoam.campaign.validateEndToEnd PROPERTIES ENVIRONMENT "
 add_test(NAME openfoam.campaign.gridEndToEnd
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/grid_campaign_test.sh ${GC_TEST_CASES})
 set_tests_properties(openfoam.campaign.gridEndToEnd PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)
+add_test(NAME openfoam.campaign.globalSensitivityEndToEnd
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/global_campaign_test.sh ${GC_REFERENCE_DATA_DIR} ${GC_TEST_CASES})
+set_tests_properties(openfoam.campaign.globalSensitivityEndToEnd PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)
 add_test(NAME openfoam.campaign.timestepEndToEnd
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/timestep_campaign_test.sh ${GC_TEST_CASES})
 set_tests_properties(openfoam.campaign.timestepEndToEnd PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)

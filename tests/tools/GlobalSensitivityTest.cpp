@@ -1,17 +1,21 @@
 // The global sensitivity estimators against functions whose indices are
 // known in closed form: a linear function (Morris), the Ishigami function
 // and Sobol's g-function (Morris ranking, Sobol indices).
+#include "common/Errors.hpp"
+#include "studies/GlobalFactors.hpp"
 #include "studies/MorrisScreening.hpp"
 #include "studies/SobolIndices.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <numeric>
 #include <vector>
 
 using namespace gc;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -181,4 +185,38 @@ TEST(SobolIndices, ABTakesOneColumnFromB) {
             }
         }
     }
+}
+
+TEST(GlobalFactors, TheLooseTableGivesThirteenFactorsWithThePapersSpans) {
+    const auto paper = loadPaperValues(fs::path(GC_SOURCE_DIR) / "reference-data" / "lee-huang-paper.csv");
+    const auto factors = tableFactors(paper, "loose");
+    ASSERT_EQ(factors.size(), 13u);
+    const Factor& K = keepFactors(factors, {"K"}).front();
+    EXPECT_EQ(K.lo, 1e5);
+    EXPECT_EQ(K.hi, 1e9);
+    EXPECT_TRUE(K.logScale);
+    EXPECT_EQ(factorValue(K, 0.5), "1e+07");
+    const Factor& b = keepFactors(factors, {"b"}).front();
+    EXPECT_EQ(b.lo, 1);
+    EXPECT_EQ(b.hi, 3);
+    EXPECT_FALSE(b.logScale);
+    EXPECT_EQ(keepFactors(factors, {"tau_p"}).front().categories.size(), 4u);
+    EXPECT_THROW(keepFactors(factors, {"c_o"}), InputError);
+    // The dense table gives K and chi as spans "1e5..1e9"
+    const auto dense = keepFactors(tableFactors(paper, "dense"), {"K", "chi"});
+    EXPECT_EQ(dense[0].hi, 1e9);
+    EXPECT_EQ(dense[1].lo, 1);
+    EXPECT_EQ(dense[1].hi, 3.5);
+}
+
+TEST(GlobalFactors, OverridesMapTheUnitCubeOntoSpecKeys) {
+    const std::vector<Factor> factors{{"1/sigma_c", 0, 2, false, {}},
+                                      {"eta_1", 0.43, 0.73, false, {}},
+                                      {"eta_2", 0.43, 0.82, false, {}},
+                                      {"tau_p", 0, 1, false, {"c1", "rz", "engelund", "new"}}};
+    EXPECT_EQ(factorOverrides(factors, {0.25, 0, 1, 0.99}),
+              (std::vector<std::string>{"sigma_c=2", "eta_1=0.43", "tau_p.model=new", "eta_2=0.82"}));
+    // 1/sigma_c = 0: no turbulent dispersion; eta_2 below eta_1 is raised to it
+    EXPECT_EQ(factorOverrides(factors, {0, 1, 0, 0.3}),
+              (std::vector<std::string>{"sigma_c=1e+30", "eta_1=0.73", "tau_p.model=rz", "eta_2=0.73"}));
 }

@@ -172,6 +172,10 @@ int campaign(const Args& args, Context& ctx) {
          gridCampaign},
         {"timestep", "one case at several time steps: observed order, extrapolation to dt -> 0, GCI",
          timestepCampaign},
+        {"morris", "every parameter of Table 3 or 4 varied together: Morris mu* and sigma of H and L",
+         morrisCampaign},
+        {"sobol", "chosen parameters varied together: first and total Sobol indices with intervals",
+         sobolCampaign},
     };
     return dispatch(table, "collapse campaign", args, ctx);
 }

@@ -11,7 +11,7 @@
 
 namespace gc::cli {
 
-// `collapse campaign validate|sensitivity|grid|timestep ...`
+// `collapse campaign validate|sensitivity|grid|timestep|morris|sobol ...`
 int campaign(const Args& args, Context& ctx);
 
 // `collapse campaign sensitivity --out DIR --packing loose|dense [options]`
@@ -22,6 +22,12 @@ int gridCampaign(const Args& args, Context& ctx);
 
 // `collapse campaign timestep --out DIR --packing loose|dense --steps S... [options]`
 int timestepCampaign(const Args& args, Context& ctx);
+
+// `collapse campaign morris --out DIR --packing loose|dense [--trajectories R] [options]`
+int morrisCampaign(const Args& args, Context& ctx);
+
+// `collapse campaign sobol --out DIR --packing loose|dense --parameters P... [--samples N] [options]`
+int sobolCampaign(const Args& args, Context& ctx);
 
 // What every campaign takes besides its own options.
 struct CampaignOptions {
