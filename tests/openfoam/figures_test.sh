@@ -3,8 +3,9 @@
 # ParaView's reader (pvpython) with the mesh's cell count, and
 # `collapse figures` draws PNGs that are not blank, with the experiment's
 # surface, also from a parallel run's processor directories; `collapse
-# animate` makes an MP4 of one frame per written time; a colour it does not
-# know is refused.
+# animate` makes an MP4 of one frame per written time; a figure that cannot
+# be written stops with its name and leaves nothing half-written; a colour it
+# does not know is refused.
 # Usage: figures_test.sh <case2-loose spec> <experiments dir> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -60,6 +61,15 @@ rm -r "$work/ranks/0.22"
 collapse figures "$work/ranks" --out "$work/figs-ranks" --times 0.22 > "$work/figs-ranks.out" 2>&1 \
     || { cat "$work/figs-ranks.out"; exit 1; }
 [ -s "$work/figs-ranks/field_p_d_t0.22.png" ] || { echo "no figure of the decomposed run"; cat "$work/figs-ranks.out"; exit 1; }
+# A figure that cannot be written (a folder in its place): one message naming
+# it, a failed status, no temporary file left, the figure before it complete
+rm -rf "$work/figs-fail" && mkdir -p "$work/figs-fail/field_p_d_t0.44.png"
+status=0
+collapse figures "$work/run" --out "$work/figs-fail" --times 0.22 0.44 > "$work/fail.out" 2>&1 || status=$?
+check "exit status of an unwritable figure" "$status" gt 0
+grep -q "field_p_d_t0.44.png: could not write the figure" "$work/fail.out" || { cat "$work/fail.out"; exit 1; }
+[ -z "$(find "$work/figs-fail" -name '*.tmp')" ] || { echo "temporary figure left:"; ls -la "$work/figs-fail"; exit 1; }
+[ -s "$work/figs-fail/field_p_d_t0.22.png" ] || { echo "the figure before it is gone"; ls -la "$work/figs-fail"; exit 1; }
 status=0
 collapse figures "$work/run" --out "$work/figs" --color pressure > "$work/bad.out" 2>&1 || status=$?
 check "exit status of an unknown colour" "$status" near "3:0"

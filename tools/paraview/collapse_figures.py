@@ -105,8 +105,17 @@ def draw(t, xs, ys, grid, colour, surface, args, path, fixed=None):
     ax.set_xlabel("x [cm]")
     ax.set_ylabel("y [cm]")
     ax.set_title(f"{args.title} t = {t:g} s".strip())
-    fig.savefig(path, dpi=150)
-    plt.close(fig)
+    # Through <path>.tmp and a rename, as every file the tools write: a
+    # reader never finds half a figure, and a failed write leaves the old one
+    try:
+        fig.savefig(path + ".tmp", dpi=150, format="png")
+        os.replace(path + ".tmp", path)
+    except OSError as e:
+        if os.path.exists(path + ".tmp"):
+            os.remove(path + ".tmp")
+        raise SystemExit(f"{path}: could not write the figure: {e.strerror}")
+    finally:
+        plt.close(fig)
     print(f"{t:.17g} {path}")  # what the caller reads back: each figure and the time it shows
 
 
