@@ -72,6 +72,9 @@ add_solver_spec_test(filmStops film_stops_test.sh static-pile.ini)
 add_test(NAME openfoam.generate.dictionariesParse
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/generated_case_test.sh ${PROJECT_SOURCE_DIR}/cases ${GC_TEST_CASES})
 set_tests_properties(openfoam.generate.dictionariesParse PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
+add_test(NAME openfoam.generate.fuzzedCasesParse
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzzed_cases_test.sh $<TARGET_FILE:tools_tests> ${GC_TEST_CASES})
+set_tests_properties(openfoam.generate.fuzzedCasesParse PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
 add_test(NAME openfoam.regression.looseRunout
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression_test.sh
         ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_REFERENCE_DATA_DIR} ${GC_TEST_CASES})

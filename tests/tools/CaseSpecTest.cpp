@@ -85,6 +85,11 @@ TEST(CaseSpec, OutOfRangeValuesNameKeyAndRange) {
               std::string::npos);
     EXPECT_NE(errorOf(loose, {"column_height=0.2"}).find("geometry.column_height"), std::string::npos);
     EXPECT_NE(errorOf(loose, {"b=abc"}).find("model.b = 'abc' is not a number"), std::string::npos);
+    // OpenFOAM cannot read a scalar beyond 1e300: refused before a case is written
+    EXPECT_NE(errorOf(loose, {"nu_f=1e308"}).find("material.nu_f = '1e308': allowed |value| <= 1e+300"),
+              std::string::npos)
+        << errorOf(loose, {"nu_f=1e308"});
+    EXPECT_NO_THROW(gc::readCaseSpec(loose, {"tau_c=1e300"}));
     EXPECT_NE(errorOf(loose, {"tau_p.model=stokes"}).find("valid models are rz, engelund, new, c1"),
               std::string::npos);
     EXPECT_NE(errorOf(loose, {"bed=0.5"}).find("probes.bed = 0.5 is out of range"), std::string::npos);

@@ -4,12 +4,14 @@
 // lost) through `collapse generate`. Each either writes a whole case or is
 // refused with exit status 3 naming the spec file, and a refused one leaves
 // nothing behind: no case directory, no staging directory. The mutations
-// are drawn from a fixed seed, so a failure reproduces.
+// are drawn from a fixed seed, so a failure reproduces. Whether OpenFOAM
+// reads the written cases is openfoam.generate.fuzzedCasesParse.
 #include "app/Collapse.hpp"
 #include "common/Errors.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -99,7 +101,10 @@ TEST(SpecFuzz, EveryMutatedSpecIsWrittenWholeOrRefusedByNameWithNothingLeft) {
     std::stringstream text;
     text << in.rdbuf();
     const auto base = lines(text.str());
-    const fs::path work = fs::path(::testing::TempDir()) / "gc-spec-fuzz";
+    // GC_SPEC_FUZZ_DIR keeps the cases where openfoam.generate.fuzzedCasesParse
+    // reads every written one with foamDictionary
+    const char* keep = std::getenv("GC_SPEC_FUZZ_DIR");
+    const fs::path work = keep ? fs::path(keep) : fs::path(::testing::TempDir()) / "gc-spec-fuzz";
     fs::remove_all(work);
     fs::create_directories(work);
     std::mt19937 rng(20261218);

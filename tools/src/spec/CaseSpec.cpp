@@ -149,9 +149,18 @@ std::vector<std::string> allKeys() {
     return keys;
 }
 
+// OpenFOAM reads no scalar beyond 1e300 (doubleScalarVGREAT): a case with
+// one would be written and then fail to load.
+constexpr double kLargestScalar = 1e300;
+
 double parseDouble(const std::string& where, const std::string& key, const std::string& text) {
-    if (const auto v = parseNumber(text)) return *v;
-    throw InputError(fmt::format("{}: {} = '{}' is not a number", where, key, text));
+    const auto v = parseNumber(text);
+    if (!v) throw InputError(fmt::format("{}: {} = '{}' is not a number", where, key, text));
+    if (std::abs(*v) > kLargestScalar) {
+        throw InputError(fmt::format("{}: {} = '{}': allowed |value| <= {:g}, the largest scalar OpenFOAM reads",
+                                     where, key, text, kLargestScalar));
+    }
+    return *v;
 }
 
 std::vector<double> parseList(const std::string& where, const std::string& key,
