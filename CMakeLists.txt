@@ -22,6 +22,7 @@ find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(NLopt REQUIRED)
 
 if(GC_WITH_OPENFOAM)
     include(cmake/OpenFOAM.cmake)

@@ -31,6 +31,7 @@ add_library(gc_pipeline STATIC
     src/report/FieldFigures.cpp
     src/report/Report.cpp
     src/studies/Benchmark.cpp
+    src/studies/Calibration.cpp
     src/studies/GlobalFactors.cpp
     src/studies/GridConvergence.cpp
     src/studies/MorrisScreening.cpp
@@ -48,6 +49,7 @@ add_library(gc_pipeline STATIC
     src/commands/campaign/SensitivityCampaign.cpp
     src/commands/campaign/TimestepCampaign.cpp
     src/commands/campaign/GlobalSensitivityCampaign.cpp
+    src/commands/campaign/CalibrationCampaign.cpp
     src/commands/closures/ClosurePlotCommand.cpp
     src/commands/closures/ClosureTableCommand.cpp
     src/commands/closures/CriticalConcentrationCommand.cpp
@@ -81,7 +83,7 @@ if(GC_WITH_OPENFOAM)
 endif()
 target_link_libraries(gc_pipeline
     PUBLIC gc_closures gc_diagnostics fmt::fmt Boost::program_options Threads::Threads
-    PRIVATE hdf5::hdf5
+    PRIVATE hdf5::hdf5 NLopt::nlopt
     PRIVATE gc_warnings)
 
 add_executable(collapse main.cpp)

@@ -96,6 +96,9 @@ set_tests_properties(openfoam.campaign.gridEndToEnd PROPERTIES ENVIRONMENT "${GC
 add_test(NAME openfoam.campaign.globalSensitivityEndToEnd
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/global_campaign_test.sh ${GC_REFERENCE_DATA_DIR} ${GC_TEST_CASES})
 set_tests_properties(openfoam.campaign.globalSensitivityEndToEnd PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)
+add_test(NAME openfoam.campaign.calibrateEndToEnd
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_campaign_test.sh ${GC_REFERENCE_DATA_DIR} ${GC_TEST_CASES})
+set_tests_properties(openfoam.campaign.calibrateEndToEnd PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)
 add_test(NAME openfoam.campaign.timestepEndToEnd
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/timestep_campaign_test.sh ${GC_TEST_CASES})
 set_tests_properties(openfoam.campaign.timestepEndToEnd PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}" PROCESSORS 2)

@@ -2,12 +2,14 @@
 // known in closed form: a linear function (Morris), the Ishigami function
 // and Sobol's g-function (Morris ranking, Sobol indices).
 #include "common/Errors.hpp"
+#include "studies/Calibration.hpp"
 #include "studies/GlobalFactors.hpp"
 #include "studies/MorrisScreening.hpp"
 #include "studies/SobolIndices.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -219,4 +221,51 @@ TEST(GlobalFactors, OverridesMapTheUnitCubeOntoSpecKeys) {
     // 1/sigma_c = 0: no turbulent dispersion; eta_2 below eta_1 is raised to it
     EXPECT_EQ(factorOverrides(factors, {0, 1, 0, 0.3}),
               (std::vector<std::string>{"sigma_c=1e+30", "eta_1=0.73", "tau_p.model=rz", "eta_2=0.73"}));
+}
+
+TEST(Calibration, NelderMeadFindsTheMinimumOfAQuadraticInsideTheCube) {
+    const auto f = [](const UnitPoint& u) { return std::pow(u[0] - 0.3, 2) + 4 * std::pow(u[1] - 0.7, 2); };
+    const auto evaluations = minimise(f, {0.5, 0.5}, 200, 0.25, 1e3);
+    ASSERT_FALSE(evaluations.empty());
+    const auto best = *std::min_element(evaluations.begin(), evaluations.end(),
+                                        [](const Evaluation& a, const Evaluation& b) { return a.misfit < b.misfit; });
+    EXPECT_NEAR(best.u[0], 0.3, 0.01);
+    EXPECT_NEAR(best.u[1], 0.7, 0.01);
+    EXPECT_LE(evaluations.size(), 200u);
+    // The same function replays the same points: how a rerun resumes
+    const auto again = minimise(f, {0.5, 0.5}, 200, 0.25, 1e3);
+    ASSERT_EQ(again.size(), evaluations.size());
+    for (std::size_t i = 0; i < again.size(); ++i) EXPECT_EQ(again[i].u, evaluations[i].u);
+}
+
+TEST(Calibration, FailedEvaluationsCountAsThePenaltyAndTheBudgetHolds) {
+    int calls = 0;
+    const auto f = [&](const UnitPoint& u) { ++calls; return u[0] > 0.6 ? std::nan("") : std::abs(u[0] - 0.55); };
+    const auto evaluations = minimise(f, {0.2}, 12, 0.5, 1e3);
+    EXPECT_EQ(calls, 12);
+    EXPECT_EQ(evaluations.size(), 12u);
+    for (const auto& e : evaluations) EXPECT_EQ(e.misfit, e.u[0] > 0.6 ? 1e3 : std::abs(e.u[0] - 0.55));
+}
+
+TEST(Calibration, MisfitIsTheFrontRmsPlusTheMeanProfileRms) {
+    const auto check = [](const std::string& name, double error) {
+        return Check{name, "", NAN, NAN, error, "rms [m]", true, {}};
+    };
+    EXPECT_DOUBLE_EQ(calibrationMisfit({check("front_rms", 0.02), check("profile_rms@3", 0.004),
+                                        check("profile_rms@6", 0.006), check("paper_L@0.66", 0.5)}),
+                     0.025);
+    EXPECT_DOUBLE_EQ(calibrationMisfit({check("front_rms", 0.02)}), 0.02);
+    EXPECT_TRUE(std::isnan(calibrationMisfit({check("profile_rms@3", 0.004)})));
+}
+
+TEST(GlobalFactors, TheBaseSpecIsAPointOfTheCube) {
+    const auto paper = loadPaperValues(fs::path(GC_SOURCE_DIR) / "reference-data" / "lee-huang-paper.csv");
+    const auto factors = keepFactors(tableFactors(paper, "loose"), {"b", "K", "1/sigma_c"});
+    const CaseSpec spec = readCaseSpec(fs::path(GC_SOURCE_DIR) / "cases" / "case2-loose.ini", {});
+    const UnitPoint u = unitPointOf(factors, spec);
+    EXPECT_NEAR(u[0], 0.5, 1e-12);   // b = 2 in 1 to 3
+    EXPECT_NEAR(u[1], 0.75, 1e-12);  // K = 1e8 in 1e5 to 1e9, log
+    EXPECT_NEAR(u[2], 0.5, 1e-12);   // 1/sigma_c = 1 in 0 to 2
+    EXPECT_EQ(factorOverrides(factors, u), (std::vector<std::string>{"b=2", "K=1e+08", "sigma_c=1"}));
+    EXPECT_THROW(unitPointOf(keepFactors(tableFactors(paper, "loose"), {"tau_p"}), spec), InputError);
 }

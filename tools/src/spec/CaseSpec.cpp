@@ -300,6 +300,15 @@ CaseSpec readCaseSpec(const std::filesystem::path& path, const std::vector<std::
     return spec;
 }
 
+double specValue(const CaseSpec& spec, const std::string& key) {
+    const std::string name = resolveKey("specValue", key);
+    CaseSpec copy = spec;
+    for (const auto& k : numericKeys()) {
+        if (k.name == name) return valueOf(k.field(copy));
+    }
+    throw InputError(fmt::format("{} is not a numeric key of a case spec", name));
+}
+
 std::string canonicalText(const CaseSpec& spec) {
     CaseSpec copy = spec;
     std::string text = fmt::format("{} = {}\n{} = {}\n{} = {:.17g}\n{} = {}\n{} = {}\n", kNameKey,

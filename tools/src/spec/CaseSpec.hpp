@@ -79,6 +79,10 @@ CaseSpec readCaseSpec(const std::filesystem::path& path, const std::vector<std::
 // Whether `length` is a whole number of cells of size `cell` (to 1e-6 of a cell).
 bool isMultiple(double length, double cell);
 
+// The value of the numeric key `key` ("b" or "model.b") in `spec`; throws
+// InputError for a key that is not a number of the spec.
+double specValue(const CaseSpec& spec, const std::string& key);
+
 // Every key with its resolved value, one "section.key = value" per line in a
 // fixed order: the record of what a case directory was generated from.
 std::string canonicalText(const CaseSpec& spec);

@@ -75,6 +75,24 @@ std::string factorValue(const Factor& f, double u) {
     return fmt::format("{:.6g}", x);
 }
 
+double unitOf(const Factor& f, double x) {
+    const double u = f.logScale ? std::log(x / f.lo) / std::log(f.hi / f.lo) : (x - f.lo) / (f.hi - f.lo);
+    return std::clamp(u, 0.0, 1.0);
+}
+
+UnitPoint unitPointOf(const std::vector<Factor>& factors, const CaseSpec& spec) {
+    UnitPoint u;
+    for (const auto& f : factors) {
+        if (!f.categories.empty()) {
+            throw InputError(fmt::format("--parameters: '{}' is a choice among {}, not a number to fit", f.name,
+                                         fmt::join(f.categories, ", ")));
+        }
+        const double x = f.name == "1/sigma_c" ? 1 / specValue(spec, "sigma_c") : specValue(spec, f.name);
+        u.push_back(unitOf(f, x));
+    }
+    return u;
+}
+
 std::vector<std::string> factorOverrides(const std::vector<Factor>& factors, const UnitPoint& u) {
     std::vector<std::string> overrides;
     double eta1 = NAN, eta2 = NAN;

@@ -5,6 +5,7 @@
 // overrides of one case spec.
 #pragma once
 
+#include "spec/CaseSpec.hpp"
 #include "studies/MorrisScreening.hpp"
 #include "validation/PaperValues.hpp"
 
@@ -29,6 +30,13 @@ std::vector<Factor> keepFactors(const std::vector<Factor>& factors, const std::v
 
 // The value of factor f at u in [0, 1], as text for a spec override.
 std::string factorValue(const Factor& f, double u);
+
+// Where the value x of factor f lies in [0, 1] (clamped); f not categorical.
+double unitOf(const Factor& f, double x);
+
+// The factors' values in `spec` as a point of [0, 1]^k (1/sigma_c from
+// sigma_c); throws InputError for a categorical factor.
+UnitPoint unitPointOf(const std::vector<Factor>& factors, const CaseSpec& spec);
 
 // The overrides for readCaseSpec at point u: "b=2.5", "sigma_c=2" for
 // 1/sigma_c = 0.5 (1e30 for 0), "tau_p.model=rz". Where eta_2 would fall

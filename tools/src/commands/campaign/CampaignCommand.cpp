@@ -176,6 +176,8 @@ int campaign(const Args& args, Context& ctx) {
          morrisCampaign},
         {"sobol", "chosen parameters varied together: first and total Sobol indices with intervals",
          sobolCampaign},
+        {"calibrate", "chosen parameters fitted to one packing's experiment, then checked on the other",
+         calibrateCampaign},
     };
     return dispatch(table, "collapse campaign", args, ctx);
 }

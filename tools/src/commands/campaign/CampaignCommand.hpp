@@ -11,7 +11,7 @@
 
 namespace gc::cli {
 
-// `collapse campaign validate|sensitivity|grid|timestep|morris|sobol ...`
+// `collapse campaign validate|sensitivity|grid|timestep|morris|sobol|calibrate ...`
 int campaign(const Args& args, Context& ctx);
 
 // `collapse campaign sensitivity --out DIR --packing loose|dense [options]`
@@ -28,6 +28,9 @@ int morrisCampaign(const Args& args, Context& ctx);
 
 // `collapse campaign sobol --out DIR --packing loose|dense --parameters P... [--samples N] [options]`
 int sobolCampaign(const Args& args, Context& ctx);
+
+// `collapse campaign calibrate --out DIR --packing loose|dense --experiments DIR --parameters P... [options]`
+int calibrateCampaign(const Args& args, Context& ctx);
 
 // What every campaign takes besides its own options.
 struct CampaignOptions {
