@@ -29,10 +29,14 @@ grep -q '^| b | ' "$out/morris/morris-loose.md" || { cat "$out/morris/morris-loo
 sobol=(campaign sobol --out "$out/sobol" --samples 4 "${common[@]}")
 collapse "${sobol[@]}" > "$out.sobol.log" 2>&1 || { tail -30 "$out.sobol.log"; exit 1; }
 [ "$(ls "$out/sobol/runs" | wc -l)" -eq 16 ] || { ls "$out/sobol/runs"; exit 1; }
-for f in sobol-loose.md sobol-loose-L_c_0.5_.png sobol-samples.csv; do
+for f in sobol-loose.md sobol-loose-L_c_0.5_.png sobol-loose-L-histogram.png sobol-samples.csv; do
     [ -s "$out/sobol/$f" ] || { echo "missing sobol $f"; ls "$out/sobol"; exit 1; }
 done
 grep -q '^| K | ' "$out/sobol/sobol-loose.md" || { cat "$out/sobol/sobol-loose.md"; exit 1; }
+# The prediction's spread: the median L over the 8 A and B samples, from their rows
+median=$(sed -n '2,9p' "$out/sobol/sobol-samples.csv" | cut -d, -f4 | sort -g | sed -n 5p)  # the 5th of 8: index round(0.5 * 7)
+grep -Eq "^\| L\(c=0.5\) \| [0-9.]+ \| [0-9.]+ \| $(printf '%.2f' "$median") \|" "$out/sobol/sobol-loose.md" \
+    || { echo "median L $median not in the spread table"; grep -A6 'spread' "$out/sobol/sobol-loose.md"; exit 1; }
 # A rerun finds every run done and writes the same page
 cp "$out/morris/morris-loose.md" "$out/morris.first.md"
 collapse "${morris[@]}" > "$out.rerun.log" 2>&1 || { tail -30 "$out.rerun.log"; exit 1; }

@@ -19,6 +19,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace gc::cli {
@@ -129,6 +130,39 @@ void barChart(const Table& t, const fs::path& dir, const std::string& name, cons
                                   intervals ? "set yrange [-0.1:1.1]\n" : "", plot));
 }
 
+// The spread of the prediction: quantiles of each response over the A and B
+// samples (independent draws over the spans), and a histogram of L
+std::string predictionSpread(const std::vector<std::vector<double>>& values, std::size_t samples,
+                             const fs::path& dir, const std::string& name) {
+    std::string md = "\n## The spread of the prediction\n\nOver the " + std::to_string(2 * samples) +
+                     " independent samples (A and B), in cm:\n\n| response | 5 % | 25 % | median | 75 % | 95 % |\n"
+                     "|---|---|---|---|---|---|\n";
+    Table histogram{{"L_cm"}, {}};
+    for (std::size_t r = 0; r < kResponses.size(); ++r) {
+        std::vector<double> v;
+        for (std::size_t n = 0; n < 2 * samples; ++n) {
+            if (std::isfinite(values[n][r])) v.push_back(100 * values[n][r]);
+        }
+        if (v.empty()) continue;
+        std::sort(v.begin(), v.end());
+        const auto q = [&](double p) { return v[static_cast<std::size_t>(std::round(p * (v.size() - 1)))]; };
+        md += fmt::format("| {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} |\n", kResponses[r], q(0.05), q(0.25),
+                          q(0.5), q(0.75), q(0.95));
+        if (kResponses[r] == "L(c=0.5)") {
+            for (const double x : v) histogram.rows.push_back({x});
+        }
+    }
+    const std::string chart = name + "-L-histogram";
+    writeCsvFile(histogram, dir / (chart + ".csv"));
+    renderGnuplot(dir, chart,
+                  gnuplotPreamble(chart, "L (c = 0.5) over the samples") +
+                      fmt::format("set xlabel 'L [cm]'\nset ylabel 'samples'\nbin = 0.5\nset boxwidth bin\n"
+                                  "set style fill solid 0.5\nunset key\nplot '{}.csv' every ::1 using "
+                                  "(bin * floor($1 / bin) + bin / 2):(1.0) smooth frequency with boxes notitle\n",
+                                  chart));
+    return md + fmt::format("\n![L over the samples]({}.png)\n", chart);
+}
+
 std::vector<std::string> names(const std::vector<Factor>& factors) {
     std::vector<std::string> n;
     for (const auto& f : factors) n.push_back(f.name);
@@ -235,6 +269,7 @@ int sobolCampaign(const Args& args, Context& ctx) {
         barChart(chart, o.out, chartName, "Sobol indices of " + kResponses[r], names(factors), true);
         md += fmt::format("\n![Sobol indices of {}]({}.png)\n", kResponses[r], chartName);
     }
+    md += predictionSpread(values, plan.A.size(), o.out, name);
     publishCampaignPage(o.out, name, md, summary, plan.points().size(), ctx);
     return 0;
 }
