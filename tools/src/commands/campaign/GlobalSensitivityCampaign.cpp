@@ -52,6 +52,12 @@ void addGlobalOptions(po::options_description& desc, GlobalOptions& o) {
     addCampaignOptions(desc, o.common);
 }
 
+// --parameters of the packing's table (all when none given)
+std::vector<Factor> chosenFactors(const GlobalOptions& o) {
+    const auto paper = loadPaperValues(fs::path(o.common.referenceData) / "lee-huang-paper.csv");
+    return keepFactors(tableFactors(paper, o.packing), o.parameters);
+}
+
 double reportTime(const GlobalOptions& o) { return o.time > 0 ? o.time : packingCase(o.packing).time; }
 
 // The responses at each point (NaN where the run failed), after writing
@@ -184,9 +190,7 @@ int morrisCampaign(const Args& args, Context& ctx) {
     if (!vm) return 0;
     const RunOptions runOptions = o.common.engine.resolve(*vm);
     if (trajectories < 2) throw InputError(fmt::format("--trajectories = {}: allowed >= 2", trajectories));
-    const auto factors =
-        keepFactors(tableFactors(loadPaperValues(fs::path(o.common.referenceData) / "lee-huang-paper.csv"), o.packing),
-                    o.parameters);
+    const auto factors = chosenFactors(o);
     const CaseLock folder = lockCampaignFolder(o.out);
     const MorrisPlan plan = morrisPlan(static_cast<int>(factors.size()), trajectories, 4, o.seed);
     std::vector<UnitPoint> points;
@@ -238,9 +242,7 @@ int sobolCampaign(const Args& args, Context& ctx) {
     if (!vm) return 0;
     const RunOptions runOptions = o.common.engine.resolve(*vm);
     if (samples < 4) throw InputError(fmt::format("--samples = {}: allowed >= 4", samples));
-    const auto factors =
-        keepFactors(tableFactors(loadPaperValues(fs::path(o.common.referenceData) / "lee-huang-paper.csv"), o.packing),
-                    o.parameters);
+    const auto factors = chosenFactors(o);
     const CaseLock folder = lockCampaignFolder(o.out);
     const SaltelliPlan plan = saltelliPlan(static_cast<int>(factors.size()), samples, o.seed);
     RunSummary summary;
