@@ -83,6 +83,10 @@ add_test(NAME openfoam.figures.fieldFigures
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/figures_test.sh
         ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_REFERENCE_DATA_DIR} ${GC_TEST_CASES})
 set_tests_properties(openfoam.figures.fieldFigures PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
+add_test(NAME openfoam.faults.sigtermDuringOutputs
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sigterm_outputs_test.sh
+        ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_REFERENCE_DATA_DIR} ${GC_TEST_CASES})
+set_tests_properties(openfoam.faults.sigtermDuringOutputs PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
 add_test(NAME openfoam.run.localEngine
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_engine_test.sh
         ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_TEST_CASES})

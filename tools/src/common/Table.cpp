@@ -10,6 +10,8 @@
 
 #include <cerrno>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -88,7 +90,25 @@ void writeFileAtomically(const std::filesystem::path& path, const std::string& t
 
 std::filesystem::path temporaryFor(const std::filesystem::path& path) { return path.string() + ".tmp"; }
 
+namespace {
+
+// Fault injection for the tests (docs/faults.md): GC_FAULT_TERM_AT_WRITE=N
+// sends this process SIGTERM at its N-th atomic write, with the new file
+// complete under its temporary name and not yet moved over the old one:
+// the worst instant for a signal to land.
+void injectedTerm() {
+    static const long at = [] {
+        const char* n = std::getenv("GC_FAULT_TERM_AT_WRITE");
+        return n ? std::strtol(n, nullptr, 10) : 0L;
+    }();
+    static long writes = 0;
+    if (at > 0 && ++writes == at) std::raise(SIGTERM);
+}
+
+}  // namespace
+
 void replaceWith(const std::filesystem::path& temporary, const std::filesystem::path& path) {
+    injectedTerm();
     std::error_code ec;
     std::filesystem::rename(temporary, path, ec);
     if (ec) abandonWrite(temporary, path, ec.message());
