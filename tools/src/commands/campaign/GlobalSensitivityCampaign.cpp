@@ -91,8 +91,10 @@ std::vector<std::vector<double>> runPoints(const GlobalOptions& o, const std::ve
         values.push_back(finishedRunValues(runs[n], kResponses, t));
         std::vector<double> row;
         for (std::size_t i = 0; i < factors.size(); ++i) {
-            const std::string v = factorValue(factors[i], points[n][i]);
-            row.push_back(factors[i].categories.empty() ? std::stod(v) : std::floor(points[n][i] * 3.999999));
+            const Factor& f = factors[i];
+            const std::string v = factorValue(f, points[n][i]);
+            const auto category = std::find(f.categories.begin(), f.categories.end(), v) - f.categories.begin();
+            row.push_back(f.categories.empty() ? std::stod(v) : static_cast<double>(category));
         }
         for (const double v : values.back()) row.push_back(100 * v);
         samples.rows.push_back(row);
