@@ -24,7 +24,8 @@ grep -Eq "(^| )b $b;" "$props" || { echo "b = $b not in $props"; grep -E " b " "
 grep -Eq "(^| )K $K;" "$props" || { echo "K = $K not in $props"; grep -E " K " "$props"; exit 1; }
 expected=$(awk '$1 == "0.1" { printf "%.6f", 100 * $3 }' "$out/morris/runs/morris0003/postProcessing/collapse/0/collapseDiagnostics.dat")
 check "L(c=0.5) of sample 3" "$L" near "$expected:1e-6"
-grep -q '^| b | ' "$out/morris/morris-loose.md" || { cat "$out/morris/morris-loose.md"; exit 1; }
+grep -q '^| b | ' "$out/morris/morris-loose.md" && grep -q "the paper's L range, one at a time | its rank |" "$out/morris/morris-loose.md" \
+    || { cat "$out/morris/morris-loose.md"; exit 1; }
 
 sobol=(campaign sobol --out "$out/sobol" --samples 4 "${common[@]}")
 collapse "${sobol[@]}" > "$out.sobol.log" 2>&1 || { tail -30 "$out.sobol.log"; exit 1; }

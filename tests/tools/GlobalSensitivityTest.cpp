@@ -269,3 +269,12 @@ TEST(GlobalFactors, TheBaseSpecIsAPointOfTheCube) {
     EXPECT_EQ(factorOverrides(factors, u), (std::vector<std::string>{"b=2", "K=1e+08", "sigma_c=1"}));
     EXPECT_THROW(unitPointOf(keepFactors(tableFactors(paper, "loose"), {"tau_p"}), spec), InputError);
 }
+
+TEST(GlobalFactors, ThePapersOneAtATimeRangeAndRanks) {
+    const auto paper = loadPaperValues(fs::path(GC_SOURCE_DIR) / "reference-data" / "lee-huang-paper.csv");
+    // Table 3: L 11.1 (base), 14.7 (b = 1), 9.4 (b = 3); K: 13.1, 6.2
+    EXPECT_NEAR(paperRange(paper, "loose", "b"), 5.3, 1e-12);
+    EXPECT_NEAR(paperRange(paper, "loose", "K"), 6.9, 1e-12);
+    EXPECT_NEAR(paperRange(paper, "loose", "1/sigma_c"), 0.2, 1e-12);
+    EXPECT_EQ(ranksOf({0.5, 2.0, NAN, 1.0}), (std::vector<int>{3, 1, 4, 2}));
+}

@@ -75,6 +75,27 @@ std::string factorValue(const Factor& f, double u) {
     return fmt::format("{:.6g}", x);
 }
 
+double paperRange(const std::vector<PaperValue>& paper, const std::string& packing, const std::string& name) {
+    const std::string table = packingCase(packing).table;
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& v : paper) {
+        const bool row = v.variant == "base" || v.variant.rfind(name + "=", 0) == 0;
+        if (v.source != table || v.quantity != "L" || !row) continue;
+        lo = std::min(lo, v.value), hi = std::max(hi, v.value);
+    }
+    return hi > lo || hi == lo ? hi - lo : NAN;
+}
+
+std::vector<int> ranksOf(const std::vector<double>& values) {
+    std::vector<int> ranks;
+    for (const double v : values) {
+        int above = 1;
+        for (const double w : values) above += std::isfinite(w) && (!std::isfinite(v) || w > v);
+        ranks.push_back(above);
+    }
+    return ranks;
+}
+
 double unitOf(const Factor& f, double x) {
     const double u = f.logScale ? std::log(x / f.lo) / std::log(f.hi / f.lo) : (x - f.lo) / (f.hi - f.lo);
     return std::clamp(u, 0.0, 1.0);

@@ -31,6 +31,14 @@ std::vector<Factor> keepFactors(const std::vector<Factor>& factors, const std::v
 // The value of factor f at u in [0, 1], as text for a spec override.
 std::string factorValue(const Factor& f, double u);
 
+// The spread of L (c = 0.5) over the base run and the rows of the table
+// that vary factor `name` (the paper's one-at-a-time measure) [cm]; NaN
+// where the table gives no L for it.
+double paperRange(const std::vector<PaperValue>& paper, const std::string& packing, const std::string& name);
+
+// The rank of each value, 1 for the largest (NaN last).
+std::vector<int> ranksOf(const std::vector<double>& values);
+
 // Where the value x of factor f lies in [0, 1] (clamped); f not categorical.
 double unitOf(const Factor& f, double x);
 

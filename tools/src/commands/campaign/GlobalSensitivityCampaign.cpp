@@ -220,12 +220,23 @@ int morrisCampaign(const Args& args, Context& ctx) {
         indices.push_back(morrisIndices(plan, response));
         chart.columns.push_back("mu* " + kResponses[r]);
     }
-    md += "| factor | " + fmt::format("{}", fmt::join(kResponses, " mu* | ")) + " mu* | sigma L(c=0.5) | effects |\n|---|---|---|---|---|---|\n";
+    const auto paper = loadPaperValues(fs::path(o.common.referenceData) / "lee-huang-paper.csv");
+    std::vector<double> oneAtATime;
+    for (const auto& f : factors) oneAtATime.push_back(paperRange(paper, o.packing, f.name));
+    const auto rank = ranksOf(indices[1].muStar), paperRank = ranksOf(oneAtATime);
+    md += "| factor | " + fmt::format("{}", fmt::join(kResponses, " mu* | ")) +
+          " mu* | sigma L(c=0.5) | effects | rank | the paper's L range, one at a time | its rank |\n"
+          "|---|---|---|---|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < factors.size(); ++i) {
-        md += fmt::format("| {} | {:.3g} | {:.3g} | {:.3g} | {:.3g} | {} |\n", factors[i].name, indices[0].muStar[i],
-                          indices[1].muStar[i], indices[2].muStar[i], indices[1].sigma[i], indices[1].effects[i]);
+        md += fmt::format("| {} | {:.3g} | {:.3g} | {:.3g} | {:.3g} | {} | {} | {:.2f} | {} |\n", factors[i].name,
+                          indices[0].muStar[i], indices[1].muStar[i], indices[2].muStar[i], indices[1].sigma[i],
+                          indices[1].effects[i], rank[i], oneAtATime[i], paperRank[i]);
         chart.rows.push_back({static_cast<double>(i), indices[0].muStar[i], indices[1].muStar[i], indices[2].muStar[i]});
     }
+    md += "\nmu*: the mean size of the elementary effects on the response over each factor's span, all "
+          "factors moving (Campolongo et al. 2007); sigma large against mu*: the effect depends on the other "
+          "factors (interaction) or is not linear. The paper's range is max - min of L over its base run and "
+          "the rows that vary the factor alone (Table 3 or 4).\n";
     md += fmt::format("\n![mu* of each factor]({}.png)\n", name);
     barChart(chart, o.out, name, "Morris mu* [cm per range]", names(factors), false);
     publishCampaignPage(o.out, name, md, summary, points.size(), ctx);
