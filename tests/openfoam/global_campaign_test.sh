@@ -33,7 +33,8 @@ collapse "${sobol[@]}" > "$out.sobol.log" 2>&1 || { tail -30 "$out.sobol.log"; e
 for f in sobol-loose.md sobol-loose-L_c_0.5_.png sobol-loose-L-histogram.png sobol-samples.csv; do
     [ -s "$out/sobol/$f" ] || { echo "missing sobol $f"; ls "$out/sobol"; exit 1; }
 done
-grep -q '^| K | ' "$out/sobol/sobol-loose.md" || { cat "$out/sobol/sobol-loose.md"; exit 1; }
+grep -q '^| K | ' "$out/sobol/sobol-loose.md" && grep -q "^| K | [12] | 6.90 | 1 |" "$out/sobol/sobol-loose.md" \
+    || { cat "$out/sobol/sobol-loose.md"; exit 1; }
 # The prediction's spread: the median L over the 8 A and B samples, from their rows
 median=$(sed -n '2,9p' "$out/sobol/sobol-samples.csv" | cut -d, -f4 | sort -g | sed -n 5p)  # the 5th of 8: index round(0.5 * 7)
 grep -Eq "^\| L\(c=0.5\) \| [0-9.]+ \| [0-9.]+ \| $(printf '%.2f' "$median") \|" "$out/sobol/sobol-loose.md" \

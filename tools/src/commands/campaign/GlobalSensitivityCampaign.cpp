@@ -58,6 +58,14 @@ std::vector<Factor> chosenFactors(const GlobalOptions& o) {
     return keepFactors(tableFactors(paper, o.packing), o.parameters);
 }
 
+// The paper's one-at-a-time spread of L for each factor (Table 3 or 4)
+std::vector<double> paperSpreads(const GlobalOptions& o, const std::vector<Factor>& factors) {
+    const auto paper = loadPaperValues(fs::path(o.common.referenceData) / "lee-huang-paper.csv");
+    std::vector<double> spreads;
+    for (const auto& f : factors) spreads.push_back(paperRange(paper, o.packing, f.name));
+    return spreads;
+}
+
 double reportTime(const GlobalOptions& o) { return o.time > 0 ? o.time : packingCase(o.packing).time; }
 
 // The responses at each point (NaN where the run failed), after writing
@@ -220,9 +228,7 @@ int morrisCampaign(const Args& args, Context& ctx) {
         indices.push_back(morrisIndices(plan, response));
         chart.columns.push_back("mu* " + kResponses[r]);
     }
-    const auto paper = loadPaperValues(fs::path(o.common.referenceData) / "lee-huang-paper.csv");
-    std::vector<double> oneAtATime;
-    for (const auto& f : factors) oneAtATime.push_back(paperRange(paper, o.packing, f.name));
+    const auto oneAtATime = paperSpreads(o, factors);
     const auto rank = ranksOf(indices[1].muStar), paperRank = ranksOf(oneAtATime);
     md += "| factor | " + fmt::format("{}", fmt::join(kResponses, " mu* | ")) +
           " mu* | sigma L(c=0.5) | effects | rank | the paper's L range, one at a time | its rank |\n"
@@ -268,10 +274,14 @@ int sobolCampaign(const Args& args, Context& ctx) {
                                  "intervals.\n\n{}\n",
                                  o.packing, reportTime(o), o.cellSize, samples,
                                  plan.points().size(), factorList(factors));
+    std::vector<double> totalOfL;
     for (std::size_t r = 0; r < kResponses.size(); ++r) {
         std::vector<double> response;
         for (const auto& v : values) response.push_back(v[r]);
         const SobolIndices s = sobolIndices(plan, response, 1000, o.seed + 1);
+        if (kResponses[r] == "L(c=0.5)") {
+            for (const auto& t : s.total) totalOfL.push_back(t.estimate);
+        }
         md += fmt::format("\n## {} ({} complete rows)\n\n| factor | S | S_T |\n|---|---|---|\n", kResponses[r], s.rows);
         Table chart{{"index", "S", "S_lo", "S_hi", "S_T", "S_T_lo", "S_T_hi"}, {}};
         for (std::size_t i = 0; i < factors.size(); ++i) {
@@ -283,6 +293,13 @@ int sobolCampaign(const Args& args, Context& ctx) {
         const std::string chartName = fmt::format("{}-{}", name, variantSlug(kResponses[r]));
         barChart(chart, o.out, chartName, "Sobol indices of " + kResponses[r], names(factors), true);
         md += fmt::format("\n![Sobol indices of {}]({}.png)\n", kResponses[r], chartName);
+    }
+    const auto oneAtATime = paperSpreads(o, factors);
+    const auto rank = ranksOf(totalOfL), paperRank = ranksOf(oneAtATime);
+    md += "\n## Beside the paper's one-at-a-time ranking\n\n| factor | rank by S_T of L(c=0.5) | the paper's L "
+          "range, one at a time | its rank |\n|---|---|---|---|\n";
+    for (std::size_t i = 0; i < factors.size(); ++i) {
+        md += fmt::format("| {} | {} | {:.2f} | {} |\n", factors[i].name, rank[i], oneAtATime[i], paperRank[i]);
     }
     md += predictionSpread(values, plan.A.size(), o.out, name);
     publishCampaignPage(o.out, name, md, summary, plan.points().size(), ctx);
