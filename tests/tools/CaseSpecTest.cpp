@@ -90,6 +90,10 @@ TEST(CaseSpec, OutOfRangeValuesNameKeyAndRange) {
               std::string::npos)
         << errorOf(loose, {"nu_f=1e308"});
     EXPECT_NO_THROW(gc::readCaseSpec(loose, {"tau_c=1e300"}));
+    // The settled-contacts range is the closures' own, which the solver checks too
+    EXPECT_NE(errorOf(loose, {"c_settled=0.6"}).find("parameter 'c_settled' = 0.6 is out of range"),
+              std::string::npos)
+        << errorOf(loose, {"c_settled=0.6"});
     EXPECT_NE(errorOf(loose, {"tau_p.model=stokes"}).find("valid models are rz, engelund, new, c1"),
               std::string::npos);
     EXPECT_NE(errorOf(loose, {"bed=0.5"}).find("probes.bed = 0.5 is out of range"), std::string::npos);

@@ -223,7 +223,7 @@ std::string granularProperties(const CaseSpec& s) {
         m.eta2, m.c0, m.cc, m.crcp, m.K, m.chi, m.Ce3, m.sigmaC, type, type, m.tauP.n, m.tauP.aE,
         m.tauP.bE, m.tauP.cm, s.turbulence.model, s.turbulence.model, s.turbulence.tauC,
         r.DSmall, r.nuMax, r.cGap, r.cResidual, r.packingCompression, r.packingCompressionCells,
-        s.settledContacts.active == 1 ? "yes" : "no", s.settledContacts.cSettled);
+        s.settledContacts.active == 1 ? "yes" : "no", s.settledContacts.coeffs.cSettled);
 }
 
 // Launder-Sharma: k = epsilon tilde = 0 on no-slip walls (small values, as

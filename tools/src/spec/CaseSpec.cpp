@@ -116,11 +116,7 @@ const std::vector<NumericKey>& numericKeys() {
         {"regularisation.packingCompressionCells", GC_FIELD(regularisation.packingCompressionCells), {},
          Kind::Count},
         {"settled_contacts.active", GC_FIELD(settledContacts.active), {}, Kind::Switch},
-        {"settled_contacts.c_settled", GC_FIELD(settledContacts.cSettled),
-         [](const CaseSpec& s, double v) -> std::optional<std::string> {
-             if (v > 0 && v < s.model.c0) return std::nullopt;
-             return fmt::format("0 < c_settled < c_o ({:g})", s.model.c0);
-         }},
+        {"settled_contacts.c_settled", GC_FIELD(settledContacts.coeffs.cSettled), {}},
         {"turbulence.tau_c", GC_FIELD(turbulence.tauC), positive()},
         {"turbulence.k", GC_FIELD(turbulence.k0), positive()},
         {"turbulence.epsilon", GC_FIELD(turbulence.epsilon0), positive()},
@@ -257,6 +253,7 @@ void validate(const CaseSpec& s, const std::string& where) {
     try {
         closures::validate(s.material);
         closures::validate(s.model);
+        closures::validate(s.settledContacts.coeffs, s.model);
     } catch (const closures::ParameterError& e) {
         throw InputError(fmt::format("{}: {}", where, e.what()));
     }

@@ -6,6 +6,7 @@
 
 #include "closures/Parameters.hpp"
 #include "closures/ResponseTime.hpp"
+#include "closures/SettledContacts.hpp"
 
 #include <filesystem>
 #include <string>
@@ -57,7 +58,7 @@ struct CaseSpec {
     // "Settled contacts"); not the paper's model, off by default.
     struct SettledContacts {
         int active = 0;
-        double cSettled = 0.5;  // the loosest c at which grains at rest touch
+        closures::SettledContactParameters coeffs;  // c_settled, checked by closures::validate
     } settledContacts;
     std::vector<double> bedProbes{0.02, 0.05, 0.075, 0.1, 0.15};
     struct Turbulence {
