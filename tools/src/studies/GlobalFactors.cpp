@@ -83,7 +83,7 @@ double paperRange(const std::vector<PaperValue>& paper, const std::string& packi
         if (v.source != table || v.quantity != "L" || !row) continue;
         lo = std::min(lo, v.value), hi = std::max(hi, v.value);
     }
-    return hi > lo || hi == lo ? hi - lo : NAN;
+    return hi >= lo ? hi - lo : NAN;  // NaN: no L in the table for it
 }
 
 std::vector<int> ranksOf(const std::vector<double>& values) {

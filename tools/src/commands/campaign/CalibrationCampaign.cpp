@@ -125,10 +125,11 @@ int calibrateCampaign(const Args& args, Context& ctx) {
     const auto objective = [&](const UnitPoint& u) {
         const std::string name = fmt::format("eval{:04d}", index++);
         if (stopped) return std::nan("");  // interrupted: nothing more is written
-        const auto misfit = misfitOf(s, packing, factorOverrides(factors, u), name, fitEnd, common.cases, ctx);
+        const auto varied = factorOverrides(factors, u);
+        const auto misfit = misfitOf(s, packing, varied, name, fitEnd, common.cases, ctx);
         if (!misfit) stopped = true;
-        fmt::print(ctx.out, "[collapse calibrate] {}: {} -> misfit {} cm\n", name,
-                   fmt::join(factorOverrides(factors, u), " "), misfit ? cm(*misfit) : "-");
+        fmt::print(ctx.out, "[collapse calibrate] {}: {} -> misfit {} cm\n", name, fmt::join(varied, " "),
+                   misfit ? cm(*misfit) : "-");
         return misfit.value_or(std::nan(""));
     };
     const auto history = minimise(objective, start, evaluations, 0.25, kFailedMisfit);

@@ -52,15 +52,18 @@ void addGlobalOptions(po::options_description& desc, GlobalOptions& o) {
     addCampaignOptions(desc, o.common);
 }
 
+std::vector<PaperValue> paperValues(const GlobalOptions& o) {
+    return loadPaperValues(fs::path(o.common.referenceData) / "lee-huang-paper.csv");
+}
+
 // --parameters of the packing's table (all when none given)
-std::vector<Factor> chosenFactors(const GlobalOptions& o) {
-    const auto paper = loadPaperValues(fs::path(o.common.referenceData) / "lee-huang-paper.csv");
+std::vector<Factor> chosenFactors(const GlobalOptions& o, const std::vector<PaperValue>& paper) {
     return keepFactors(tableFactors(paper, o.packing), o.parameters);
 }
 
 // The paper's one-at-a-time spread of L for each factor (Table 3 or 4)
-std::vector<double> paperSpreads(const GlobalOptions& o, const std::vector<Factor>& factors) {
-    const auto paper = loadPaperValues(fs::path(o.common.referenceData) / "lee-huang-paper.csv");
+std::vector<double> paperSpreads(const GlobalOptions& o, const std::vector<PaperValue>& paper,
+                                 const std::vector<Factor>& factors) {
     std::vector<double> spreads;
     for (const auto& f : factors) spreads.push_back(paperRange(paper, o.packing, f.name));
     return spreads;
@@ -200,7 +203,8 @@ int morrisCampaign(const Args& args, Context& ctx) {
     if (!vm) return 0;
     const RunOptions runOptions = o.common.engine.resolve(*vm);
     if (trajectories < 2) throw InputError(fmt::format("--trajectories = {}: allowed >= 2", trajectories));
-    const auto factors = chosenFactors(o);
+    const auto paper = paperValues(o);
+    const auto factors = chosenFactors(o, paper);
     const CaseLock folder = lockCampaignFolder(o.out);
     const MorrisPlan plan = morrisPlan(static_cast<int>(factors.size()), trajectories, 4, o.seed);
     std::vector<UnitPoint> points;
@@ -228,7 +232,7 @@ int morrisCampaign(const Args& args, Context& ctx) {
         indices.push_back(morrisIndices(plan, response));
         chart.columns.push_back("mu* " + kResponses[r]);
     }
-    const auto oneAtATime = paperSpreads(o, factors);
+    const auto oneAtATime = paperSpreads(o, paper, factors);
     const auto rank = ranksOf(indices[1].muStar), paperRank = ranksOf(oneAtATime);
     md += "| factor | " + fmt::format("{}", fmt::join(kResponses, " mu* | ")) +
           " mu* | sigma L(c=0.5) | effects | rank | the paper's L range, one at a time | its rank |\n"
@@ -261,7 +265,8 @@ int sobolCampaign(const Args& args, Context& ctx) {
     if (!vm) return 0;
     const RunOptions runOptions = o.common.engine.resolve(*vm);
     if (samples < 4) throw InputError(fmt::format("--samples = {}: allowed >= 4", samples));
-    const auto factors = chosenFactors(o);
+    const auto paper = paperValues(o);
+    const auto factors = chosenFactors(o, paper);
     const CaseLock folder = lockCampaignFolder(o.out);
     const SaltelliPlan plan = saltelliPlan(static_cast<int>(factors.size()), samples, o.seed);
     RunSummary summary;
@@ -294,7 +299,7 @@ int sobolCampaign(const Args& args, Context& ctx) {
         barChart(chart, o.out, chartName, "Sobol indices of " + kResponses[r], names(factors), true);
         md += fmt::format("\n![Sobol indices of {}]({}.png)\n", kResponses[r], chartName);
     }
-    const auto oneAtATime = paperSpreads(o, factors);
+    const auto oneAtATime = paperSpreads(o, paper, factors);
     const auto rank = ranksOf(totalOfL), paperRank = ranksOf(oneAtATime);
     md += "\n## Beside the paper's one-at-a-time ranking\n\n| factor | rank by S_T of L(c=0.5) | the paper's L "
           "range, one at a time | its rank |\n|---|---|---|---|\n";
