@@ -2,6 +2,7 @@
 
 #include "closures/ResponseTime.hpp"
 #include "common/Errors.hpp"
+#include "studies/Sensitivity.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -124,7 +125,7 @@ std::vector<std::string> factorOverrides(const std::vector<Factor>& factors, con
             overrides.push_back("tau_p.model=" + value);
         } else if (f.name == "1/sigma_c") {
             const double inverse = std::stod(value);
-            overrides.push_back(fmt::format("sigma_c={:.6g}", inverse > 0 ? 1 / inverse : 1e30));
+            overrides.push_back(fmt::format("sigma_c={:.6g}", sigmaCFromInverse(inverse)));
         } else if (f.name == "eta_2") {
             eta2 = std::stod(value);  // written last, against eta_1
         } else {

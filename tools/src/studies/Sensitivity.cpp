@@ -22,9 +22,7 @@ std::vector<Variant> sensitivityPlan(const std::vector<PaperValue>& paper, const
         if (value.find("..") != std::string::npos) {
             skipped.push_back(v.variant + ": the paper gives three values without the parameter values");
         } else if (parameter == "1/sigma_c") {
-            // 1/sigma_c = 0: no turbulent dispersion and diffusion, sigma_c -> inf
-            const double inverse = std::stod(value);
-            const double sigmaC = inverse > 0 ? 1 / inverse : 1e30;
+            const double sigmaC = sigmaCFromInverse(std::stod(value));
             plan.push_back({v.variant, parameter, {fmt::format("sigma_c={:.17g}", sigmaC)}});
         } else if (parameter == "tau_p") {
             plan.push_back({v.variant, parameter, {"tau_p.model=" + value}});
@@ -54,6 +52,8 @@ std::vector<Variant> keepParameters(const std::vector<Variant>& plan,
     }
     return kept;
 }
+
+double sigmaCFromInverse(double inverse) { return inverse > 0 ? 1 / inverse : 1e30; }
 
 std::string variantSlug(const std::string& name) {
     std::string slug = name;

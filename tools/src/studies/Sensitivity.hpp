@@ -25,6 +25,10 @@ std::vector<Variant> sensitivityPlan(const std::vector<PaperValue>& paper, const
 std::vector<Variant> keepParameters(const std::vector<Variant>& plan,
                                     const std::vector<std::string>& parameters);
 
+// sigma_c for the paper's 1/sigma_c: 1/sigma_c = 0 is no turbulent
+// dispersion and diffusion, sigma_c -> inf (1e30).
+double sigmaCFromInverse(double inverse);
+
 // A directory name for a variant ("b=3" -> "b_3").
 std::string variantSlug(const std::string& name);
 
