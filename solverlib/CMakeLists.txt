@@ -2,6 +2,7 @@
 # by the solver, the CLI and the tests.
 add_library(gc_closures STATIC
     closures/Parameters.cpp
+    closures/Regularisation.cpp
     closures/Settling.cpp
     closures/SettledContacts.cpp
     closures/ResponseTime.cpp
@@ -18,6 +19,7 @@ target_link_libraries(gc_diagnostics PRIVATE gc_warnings)
 
 if(GC_WITH_OPENFOAM)
     add_subdirectory(models)
+    add_subdirectory(numerics)
     add_subdirectory(functionObjects)
     add_subdirectory(solver)
 endif()

@@ -8,7 +8,8 @@ ParameterError::ParameterError(const std::string& name, double value,
                                const std::string& allowed)
     : std::invalid_argument(
           fmt::format("parameter '{}' = {:g} is out of range: allowed {}", name, value, allowed)),
-      name_(name) {}
+      name_(name),
+      allowed_(allowed) {}
 
 namespace {
 

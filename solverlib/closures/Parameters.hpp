@@ -15,9 +15,11 @@ class ParameterError : public std::invalid_argument {
 public:
     ParameterError(const std::string& name, double value, const std::string& allowed);
     const std::string& name() const { return name_; }
+    const std::string& allowed() const { return allowed_; }  // "> 0", "0 < c_o < c_c (0.585)", ...
 
 private:
     std::string name_;
+    std::string allowed_;
 };
 
 // Properties of the fluid and the grains (Table 2).

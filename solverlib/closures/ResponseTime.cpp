@@ -1,6 +1,7 @@
 #include "ResponseTime.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,13 +16,14 @@ struct NamedModel {
     const char* name;
     ResponseTimeModel model;
     const char* equation;
+    const char* openFoamType;  // the particleResponseTime model's TypeName
 };
 
 constexpr NamedModel kModels[] = {
-    {"rz", ResponseTimeModel::RichardsonZaki, "Eq. (23)"},
-    {"engelund", ResponseTimeModel::Engelund, "Eq. (24)"},
-    {"new", ResponseTimeModel::LeeHuang, "Eq. (27)"},
-    {"c1", ResponseTimeModel::LeeHuangPiecewise, "Eq. (C.1)"},
+    {"rz", ResponseTimeModel::RichardsonZaki, "Eq. (23)", "RichardsonZaki"},
+    {"engelund", ResponseTimeModel::Engelund, "Eq. (24)", "Engelund"},
+    {"new", ResponseTimeModel::LeeHuang, "Eq. (27)", "LeeHuang"},
+    {"c1", ResponseTimeModel::LeeHuangPiecewise, "Eq. (C.1)", "LeeHuangPiecewise"},
 };
 
 const NamedModel& entryOf(ResponseTimeModel model) {
@@ -51,13 +53,15 @@ ResponseTimeModel parseResponseTimeModel(const std::string& name) {
     for (const auto& m : kModels) {
         if (name == m.name) return m.model;
     }
-    throw std::invalid_argument(
-        fmt::format("unknown tau_p model '{}': valid models are rz, engelund, new, c1", name));
+    throw std::invalid_argument(fmt::format("unknown tau_p model '{}': valid models are {}", name,
+                                            fmt::join(responseTimeModelNames(), ", ")));
 }
 
 std::string toString(ResponseTimeModel model) { return entryOf(model).name; }
 
 std::string equationOf(ResponseTimeModel model) { return entryOf(model).equation; }
+
+std::string openFoamTypeOf(ResponseTimeModel model) { return entryOf(model).openFoamType; }
 
 const std::vector<std::string>& responseTimeModelNames() {
     static const std::vector<std::string> names = [] {

@@ -25,6 +25,7 @@ enum class ResponseTimeModel {
 ResponseTimeModel parseResponseTimeModel(const std::string& name);
 std::string toString(ResponseTimeModel model);
 std::string equationOf(ResponseTimeModel model);  // "Eq. (23)", ..., "Eq. (C.1)"
+std::string openFoamTypeOf(ResponseTimeModel model);  // the solver's model: "RichardsonZaki", ...
 const std::vector<std::string>& responseTimeModelNames();
 
 // 18 + (4.5 / (1 + sqrt(Re)) + 0.3) Re: the drag denominator shared by

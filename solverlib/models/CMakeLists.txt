@@ -6,9 +6,10 @@ add_library(granularCollapseModels SHARED
     fluidTurbulence/laminar/laminar.C
     fluidTurbulence/LaunderSharma/LaunderSharma.C
     granularProperties/granularProperties.C
-    granularRheology/grainFilm.C
-    granularRheology/settledContacts.C
+    grainFilm/grainFilm.C
+    settledContacts/settledContacts.C
     granularRheology/granularRheology.C
+    granularRheology/granularRheologyFilmFriction.C
     particleResponseTime/particleResponseTime/particleResponseTime.C
     particleResponseTime/particleResponseTime/particleResponseTimeNew.C
     particleResponseTime/RichardsonZaki/RichardsonZaki.C
@@ -19,6 +20,8 @@ target_include_directories(granularCollapseModels PUBLIC
     ${CMAKE_CURRENT_SOURCE_DIR}/fluidTurbulence/fluidTurbulence
     ${CMAKE_CURRENT_SOURCE_DIR}/granularProperties
     ${CMAKE_CURRENT_SOURCE_DIR}/granularRheology
+    ${CMAKE_CURRENT_SOURCE_DIR}/grainFilm
+    ${CMAKE_CURRENT_SOURCE_DIR}/settledContacts
     ${CMAKE_CURRENT_SOURCE_DIR}/particleResponseTime/particleResponseTime
     ${CMAKE_CURRENT_SOURCE_DIR}/particleResponseTime/LeeHuang)
 target_link_libraries(granularCollapseModels

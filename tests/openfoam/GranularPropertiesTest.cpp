@@ -54,3 +54,47 @@ TEST(GranularProperties, MissingMaterialEntryIsAnError) {
     EXPECT_THROW(Foam::granularProperties::readMaterial(dictionaryFrom("rho_f 1010;"), 9.81),
                  Foam::error);
 }
+
+TEST(GranularProperties, RegularisationDefaultsAreTheClosures) {
+    const gc::closures::ModelParameters p;
+    const auto r = Foam::granularProperties::readRegularisation(dictionaryFrom(""), p);
+    const gc::closures::Regularisation defaults;
+    EXPECT_EQ(r.DSmall, defaults.DSmall);
+    EXPECT_EQ(r.nuMax, defaults.nuMax);
+    EXPECT_EQ(r.cGap, defaults.cGap);
+    EXPECT_EQ(r.cResidual, defaults.cResidual);
+    EXPECT_EQ(r.packingCompression, defaults.packingCompression);
+    EXPECT_EQ(r.packingCompressionCells, defaults.packingCompressionCells);
+}
+
+TEST(GranularProperties, RegularisationReadsTheEarlierKeywordsToo) {
+    const gc::closures::ModelParameters p;
+    const auto now = Foam::granularProperties::readRegularisation(
+        dictionaryFrom("nu_max 2; packing_compression 1; packing_compression_cells 3;"), p);
+    const auto earlier = Foam::granularProperties::readRegularisation(
+        dictionaryFrom("nuMax 2; packingCompression 1; packingCompressionCells 3;"), p);
+    EXPECT_EQ(now.nuMax, 2);
+    EXPECT_EQ(earlier.nuMax, 2);
+    EXPECT_EQ(now.packingCompression, 1);
+    EXPECT_EQ(earlier.packingCompression, 1);
+    EXPECT_EQ(now.packingCompressionCells, 3);
+    EXPECT_EQ(earlier.packingCompressionCells, 3);
+}
+
+TEST(GranularProperties, OutOfRangeRegularisationNamesTheKeyword) {
+    const auto messageOf = [](const char* entries) -> std::string {
+        try {
+            Foam::granularProperties::readRegularisation(dictionaryFrom(entries), gc::closures::ModelParameters{});
+        } catch (const Foam::error& e) {
+            return e.message();
+        }
+        return "no error";
+    };
+    EXPECT_NE(messageOf("packing_compression -1;").find("'packing_compression' = -1 is out of range: allowed >= 0"),
+              std::string::npos);
+    EXPECT_NE(messageOf("packing_compression_cells 0;")
+                  .find("'packing_compression_cells' = 0 is out of range: allowed a whole number >= 1"),
+              std::string::npos);
+    EXPECT_NE(messageOf("c_gap 0.6;").find("'c_gap' = 0.6 is out of range: allowed 0 < c_gap < c_c (0.585)"),
+              std::string::npos);
+}

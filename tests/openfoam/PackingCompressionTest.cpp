@@ -35,9 +35,16 @@ Foam::volVectorField falling(Foam::fvMesh& mesh) {
                                 Foam::wordList{"slip", "empty"});
 }
 
-Foam::surfaceScalarField compressionFlux(const char* coeffs) {
+gc::closures::Regularisation compressing(double C, int cells) {
+    gc::closures::Regularisation r;
+    r.packingCompression = C;
+    r.packingCompressionCells = cells;
+    return r;
+}
+
+Foam::surfaceScalarField compressionFlux(double C, int cells) {
     Foam::fvMesh& mesh = columnMesh();
-    const Foam::packingCompression compression(dictionaryFrom(coeffs), kC0, mesh);
+    const Foam::packingCompression compression(compressing(C, cells), kC0, mesh);
     const Foam::volScalarField c(faceZone(mesh));
     mesh.setFluxRequired(c.name());  // for fvMatrix::flux
     return compression.div(c, falling(mesh))().flux();
@@ -46,7 +53,7 @@ Foam::surfaceScalarField compressionFlux(const char* coeffs) {
 }  // namespace
 
 TEST(PackingCompression, FluxIntoTheFaceZoneIsTheHandValueAndStopsAtItsReach) {
-    const Foam::surfaceScalarField near(compressionFlux("packingCompression 1; packingCompressionCells 1;"));
+    const Foam::surfaceScalarField near(compressionFlux(1, 1));
     const double magSf = columnMesh().magSf()[0];
     // Face 0 enters the packed cell (c >= c_o): nothing. Face 1 enters the
     // cell next to it: towards -x, C |U_s| |S_f| c_2 (1 - c_1/c_o)
@@ -56,15 +63,14 @@ TEST(PackingCompression, FluxIntoTheFaceZoneIsTheHandValueAndStopsAtItsReach) {
     // Face 2 enters a cell two from the packing: beyond a reach of one cell
     EXPECT_EQ(near[2], 0);
 
-    const Foam::surfaceScalarField far(compressionFlux("packingCompression 2; packingCompressionCells 2;"));
+    const Foam::surfaceScalarField far(compressionFlux(2, 2));
     EXPECT_NEAR(far[1], 2 * near[1], 1e-9 * magSf);
     EXPECT_NEAR(far[2], -2 * 0.03 * magSf * 0.05 * (1 - 0.20 / kC0), 1e-9 * magSf);
 }
 
 TEST(PackingCompression, FillsTheFaceZoneToCoConservingGrainsAndNeverBeyond) {
     Foam::fvMesh& mesh = columnMesh();
-    const Foam::packingCompression compression(
-        dictionaryFrom("packingCompression 1; packingCompressionCells 4;"), kC0, mesh);
+    const Foam::packingCompression compression(compressing(1, 4), kC0, mesh);
     Foam::volScalarField c(faceZone(mesh));
     const Foam::volVectorField Us(falling(mesh));
     const double grains = Foam::gSum(c.primitiveField() * mesh.V().field());
@@ -86,20 +92,4 @@ TEST(PackingCompression, FillsTheFaceZoneToCoConservingGrainsAndNeverBeyond) {
     EXPECT_LE(c[1], kC0 + 1e-9);
     EXPECT_NEAR(c[2], 0.65 - kC0, 1e-6);
     EXPECT_LT(c[3], 1e-6);
-}
-
-TEST(PackingCompression, OutOfRangeCoefficientsNameTheKeyword) {
-    const auto messageOf = [](const char* coeffs) -> std::string {
-        try {
-            Foam::packingCompression(dictionaryFrom(coeffs), kC0, columnMesh());
-        } catch (const Foam::error& e) {
-            return e.message();
-        }
-        return "no error";
-    };
-    EXPECT_NE(messageOf("packingCompression -1;").find("packingCompression = -1 is out of range: allowed >= 0"),
-              std::string::npos);
-    EXPECT_NE(messageOf("packingCompression 1; packingCompressionCells 0;")
-                  .find("packingCompressionCells = 0 is out of range: allowed a whole number >= 1"),
-              std::string::npos);
 }

@@ -30,14 +30,12 @@ TEST(ParticleResponseTime, FieldsMatchTheClosuresForEveryModel) {
     for (int i = 0; i < 4; ++i) c[i] = cells[i];
     const Foam::volScalarField Rep = uniformField("Rep", 0.1, mesh);
 
-    const std::pair<const char*, cl::ResponseTimeModel> models[] = {
-        {"RichardsonZaki", cl::ResponseTimeModel::RichardsonZaki},
-        {"Engelund", cl::ResponseTimeModel::Engelund},
-        {"LeeHuang", cl::ResponseTimeModel::LeeHuang},
-        {"LeeHuangPiecewise", cl::ResponseTimeModel::LeeHuangPiecewise},
-    };
-    for (const auto& [typeName, model] : models) {
-        const auto dict = dictionaryFrom((std::string("type ") + typeName + ";").c_str());
+    // Every model of the closures' table, by the OpenFOAM type the case
+    // writer names it with
+    for (const auto& name : cl::responseTimeModelNames()) {
+        const auto model = cl::parseResponseTimeModel(name);
+        const std::string typeName = cl::openFoamTypeOf(model);
+        const auto dict = dictionaryFrom(("type " + typeName + ";").c_str());
         const auto tauP = Foam::particleResponseTime::New(dict, kCase2)->tauP(c, Rep);
         for (int i = 0; i < 4; ++i) {
             const double expected = cl::responseTime(model, cells[i], 0.1, {}, kCase2);

@@ -28,6 +28,19 @@ Foam::scalar readDimensionedOrDefault
     return Foam::dimensionedScalar::getOrDefault(key, dict, dims, deflt).value();
 }
 
+//- A keyword of the regularisation, or its name in earlier cases
+template<class Type>
+Type readOrDefault
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const char* earlierKey,
+    const Type deflt
+)
+{
+    return dict.getOrDefaultCompat<Type>(key, {{earlierKey, 1912}}, deflt);
+}
+
 } // End anonymous namespace
 
 
@@ -70,6 +83,28 @@ gc::closures::ModelParameters Foam::granularProperties::readModelParameters
     p.sigmaC = readDimensionedOrDefault(dict, "sigma_c", dimless, p.sigmaC);
     validateIn(dict, p);
     return p;
+}
+
+
+gc::closures::Regularisation Foam::granularProperties::readRegularisation
+(
+    const dictionary& dict,
+    const gc::closures::ModelParameters& params
+)
+{
+    gc::closures::Regularisation r;
+    r.DSmall = readOrDefault<scalar>(dict, "D_small", "DSmall", r.DSmall);
+    r.nuMax = readOrDefault<scalar>(dict, "nu_max", "nuMax", r.nuMax);
+    r.cGap = readOrDefault<scalar>(dict, "c_gap", "cGap", r.cGap);
+    r.cResidual = readOrDefault<scalar>(dict, "c_residual", "cResidual", r.cResidual);
+    r.packingCompression =
+        readOrDefault<scalar>(dict, "packing_compression", "packingCompression", r.packingCompression);
+    r.packingCompressionCells = readOrDefault<label>
+    (
+        dict, "packing_compression_cells", "packingCompressionCells", r.packingCompressionCells
+    );
+    validateIn(dict, r, params);
+    return r;
 }
 
 

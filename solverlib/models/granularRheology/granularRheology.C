@@ -43,18 +43,6 @@ Foam::scalar secantStiffness
     return Foam::mag(dc) > 1e-9 ? (cN*pseN - cO*pseO)/dc : tangent;
 }
 
-// Shear rate across a face from the jump of the velocity over it, with
-// deltaCoeff the inverse distance: the jump's part along the face
-Foam::scalar tangentialShearRate
-(
-    const Foam::vector& jump,
-    const Foam::vector& n,
-    const Foam::scalar deltaCoeff
-)
-{
-    return Foam::mag(jump - n*(n & jump))*deltaCoeff;
-}
-
 } // End anonymous namespace
 
 
@@ -70,9 +58,7 @@ Foam::granularRheology::granularRheology
 :
     material_(material),
     params_(granularProperties::readModelParameters(dict)),
-    DSmall_(dict.lookupOrDefault<scalar>("DSmall", 1e-6)),
-    nuMax_(dict.lookupOrDefault<scalar>("nuMax", 1)),
-    cGap_(dict.lookupOrDefault<scalar>("cGap", 1e-3)),
+    regularisation_(granularProperties::readRegularisation(dict, params_)),
     contacts_(mesh, dict, material_, params_),
     pse_(cellField(mesh, "pse", dimPressure, IOobject::AUTO_WRITE)),
     psr_(cellField(mesh, "psr", dimPressure, IOobject::AUTO_WRITE)),
@@ -80,15 +66,8 @@ Foam::granularRheology::granularRheology
     nus_(cellField(mesh, "nus", dimViscosity, IOobject::AUTO_WRITE)),
     film_(mesh, g)
 {
-    if (DSmall_ <= 0 || nuMax_ <= 0 || cGap_ <= 0 || cGap_ >= params_.cc)
-    {
-        FatalIOErrorInFunction(dict)
-            << "DSmall (" << DSmall_ << ") and nuMax (" << nuMax_
-            << ") must be > 0, and 0 < cGap (" << cGap_ << ") < c_c"
-            << exit(FatalIOError);
-    }
-    Info<< "Solid rheology: DSmall " << DSmall_ << ", nuMax " << nuMax_
-        << ", cGap " << cGap_ << endl;
+    Info<< "Solid rheology: D_small " << regularisation_.DSmall << ", nu_max "
+        << regularisation_.nuMax << ", c_gap " << regularisation_.cGap << endl;
 }
 
 
@@ -107,7 +86,7 @@ void Foam::granularRheology::correct
     const volScalarField D
     (
         sqrt(0.5*magSqr(symm(fvc::grad(Us)))
-      + dimensionedScalar("DSmall2", dimless/sqr(dimTime), sqr(DSmall_)))
+      + dimensionedScalar("DSmall2", dimless/sqr(dimTime), sqr(regularisation_.DSmall)))
     );
     contacts_.correct(c, D);
     const volScalarField& onset = contacts_.onset();
@@ -215,7 +194,7 @@ Foam::scalar Foam::granularRheology::rheologicalPressure
 {
     return gc::closures::rheologicalPressure
     (
-        min(c, params_.cc - cGap_), D, params_, material_
+        min(c, params_.cc - regularisation_.cGap), D, params_, material_
     );                                                                   // Eq. (16)
 }
 
@@ -230,7 +209,7 @@ Foam::scalar Foam::granularRheology::viscosity
 {
     namespace cl = gc::closures;
     const scalar eta = cl::frictionCoefficientAt(c, pse + psr, D, params_, material_);  // Eq. (14)
-    return min(cl::viscoPlasticViscosity(psr, pse, eta, D, material_), nuMax_);   // Eq. (17)
+    return min(cl::viscoPlasticViscosity(psr, pse, eta, D, material_), regularisation_.nuMax);   // Eq. (17)
 }
 
 
@@ -242,118 +221,19 @@ Foam::scalar Foam::granularRheology::simpleShearViscosity
 ) const
 {
     // Simple shear: D = gamma/2
-    const scalar D = sqrt(sqr(0.5*gamma) + sqr(DSmall_));
+    const scalar D = sqrt(sqr(0.5*gamma) + sqr(regularisation_.DSmall));
     return viscosity(c, pse, rheologicalPressure(c, D), D);
 }
 
 
-Foam::scalar Foam::granularRheology::filmFaceViscosity
+Foam::scalar Foam::granularRheology::tangentialShearRate
 (
-    const scalar cFilm,
-    const scalar L,
-    const scalar gamma
-) const
+    const vector& jump,
+    const vector& n,
+    const scalar deltaCoeff
+)
 {
-    const scalar cf = max(cFilm, SMALL);
-    return cf*material_.rhoS*simpleShearViscosity(cf, L/cf, gamma);
-}
-
-
-Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::filmFriction
-(
-    const volScalarField& c,
-    const volVectorField& Us
-) const
-{
-    const fvMesh& mesh = c.mesh();
-    const vector& gHat = film_.gravityDirection();
-    const volScalarField& L = film_.load();
-    tmp<surfaceScalarField> tfriction
-    (
-        new surfaceScalarField
-        (
-            IOobject("filmFriction", mesh.time().timeName(), mesh),
-            mesh,
-            dimensionedScalar("filmFriction", dimDynamicViscosity, 0)
-        )
-    );
-    surfaceScalarField& friction = tfriction.ref();
-
-    // The film's load on a face is L of the cell above it, normal to the
-    // face: L (n . g_hat)^2; the face is sheared by the tangential jump of
-    // the solid velocity over the distance between the cell centres
-    const auto faceValue = [&]
-    (
-        const vector& n, const scalar deltaCoeff,
-        const scalar cO, const scalar LO, const vector& UO,
-        const scalar cN, const scalar LN, const vector& UN
-    )
-    {
-        const scalar down = n & gHat;               // > 0: O lies above N
-        const scalar cAbove = down > 0 ? cO : cN;
-        const scalar load = (down > 0 ? LO : LN)*sqr(down);
-        if (load <= 0)
-        {
-            return scalar(0);
-        }
-        return filmFaceViscosity(cAbove, load, tangentialShearRate(UN - UO, n, deltaCoeff));
-    };
-
-    const labelUList& owner = mesh.owner();
-    const labelUList& neighbour = mesh.neighbour();
-    const surfaceVectorField n(mesh.Sf()/mesh.magSf());
-    const surfaceScalarField& deltaCoeffs = mesh.nonOrthDeltaCoeffs();
-    forAll(owner, facei)
-    {
-        const label o = owner[facei];
-        const label nb = neighbour[facei];
-        friction[facei] = faceValue
-        (
-            n[facei], deltaCoeffs[facei],
-            c[o], L[o], Us[o], c[nb], L[nb], Us[nb]
-        );
-    }
-    forAll(mesh.boundary(), patchi)
-    {
-        const fvPatch& patch = mesh.boundary()[patchi];
-        const fvPatchVectorField& UsPatch = Us.boundaryField()[patchi];
-        const scalarField cO(c.boundaryField()[patchi].patchInternalField());
-        const scalarField LO(L.boundaryField()[patchi].patchInternalField());
-        const vectorField UO(UsPatch.patchInternalField());
-        const vectorField nf(patch.nf());
-        scalarField& patchFriction = friction.boundaryFieldRef()[patchi];
-        if (patch.coupled())
-        {
-            const scalarField cN(c.boundaryField()[patchi].patchNeighbourField());
-            const scalarField LN(L.boundaryField()[patchi].patchNeighbourField());
-            const vectorField UN(UsPatch.patchNeighbourField());
-            const scalarField& patchDelta = deltaCoeffs.boundaryField()[patchi];
-            forAll(patchFriction, facei)
-            {
-                patchFriction[facei] = faceValue
-                (
-                    nf[facei], patchDelta[facei],
-                    cO[facei], LO[facei], UO[facei], cN[facei], LN[facei], UN[facei]
-                );
-            }
-        }
-        else if (UsPatch.fixesValue())
-        {
-            // A no-slip wall (the bed) under the wall cell: sheared by the
-            // wall cell's slip over the wall distance
-            const vectorField wallValue(UsPatch);
-            const scalarField& patchDelta = patch.deltaCoeffs();
-            forAll(patchFriction, facei)
-            {
-                patchFriction[facei] = faceValue
-                (
-                    nf[facei], patchDelta[facei],
-                    cO[facei], LO[facei], UO[facei], 0, 0, wallValue[facei]
-                );
-            }
-        }
-    }
-    return tfriction;
+    return mag(jump - n*(n & jump))*deltaCoeff;
 }
 
 

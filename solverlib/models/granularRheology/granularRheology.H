@@ -30,18 +30,19 @@ Description
     With the settled-contacts option on, Eq. (13) is evaluated from the
     onset c* at which each cell's grains came to rest (settledContacts).
 
-    Regularisation (docs/numerics.md): D -> sqrt(D^2 + DSmall^2) in Eqs.
-    (16)-(17), nu_sv capped at nuMax, and c capped at c_c - cGap in Eq. (16),
+    Regularisation (docs/numerics.md): D -> sqrt(D^2 + D_small^2) in Eqs.
+    (16)-(17), nu_sv capped at nu_max, and c capped at c_c - c_gap in Eq. (16),
     whose (c_c - c)^-2 is singular at c_c.
 
 Usage
     In constant/granularProperties, besides the Table 1 parameters:
     \verbatim
-    DSmall  1e-6;   // [1/s]
-    nuMax   1;      // [m2/s]
-    cGap    1e-3;   // Eq. (16) is evaluated at min(c, c_c - cGap)
+    D_small 1e-6;   // [1/s]
+    nu_max  10;     // [m2/s]
+    c_gap   1e-3;   // Eq. (16) is evaluated at min(c, c_c - c_gap)
     settledContacts { active no; c_settled 0.5; }   // optional
     \endverbatim
+    (granularProperties::readRegularisation: defaults and ranges.)
 
 SourceFiles
     granularRheology.C
@@ -56,6 +57,7 @@ SourceFiles
 #include "grainFilm.H"
 #include "settledContacts.H"
 #include "closures/Parameters.hpp"
+#include "closures/Regularisation.hpp"
 
 namespace Foam
 {
@@ -70,9 +72,7 @@ class granularRheology
 
         const gc::closures::Material material_;
         const gc::closures::ModelParameters params_;
-        const scalar DSmall_;
-        const scalar nuMax_;
-        const scalar cGap_;
+        const gc::closures::Regularisation regularisation_;
 
         //- The onset of each cell's contact law: c_o, or where its grains
         //- settled with the settled-contacts option on
@@ -96,10 +96,10 @@ class granularRheology
 
     // Private Member Functions
 
-        //- p_sr of Eq. (16), at c capped at c_c - cGap
+        //- p_sr of Eq. (16), at c capped at c_c - c_gap
         scalar rheologicalPressure(scalar c, scalar D) const;
 
-        //- nu_sv of Eq. (17) with eta(I) of Eq. (14), capped at nuMax
+        //- nu_sv of Eq. (17) with eta(I) of Eq. (14), capped at nu_max
         scalar viscosity(scalar c, scalar pse, scalar psr, scalar D) const;
 
         //- p_se on the faces of a wall: c p_se extrapolated linearly from
@@ -117,6 +117,43 @@ class granularRheology
         //- Eq. (17) on a face carrying the load L [Pa] of the grains of a
         //- cell at cFilm, sheared at gamma across the face: c rho_s nu_sv
         scalar filmFaceViscosity(scalar cFilm, scalar L, scalar gamma) const;
+
+        //- One side of a face in the film friction: the cell's c, film load
+        //- L and solid velocity
+        struct filmSide
+        {
+            scalar c;
+            scalar L;
+            vector Us;
+        };
+
+        //- The film friction on a face of unit normal n (from O to N)
+        scalar filmFaceFriction
+        (
+            const vector& n,
+            scalar deltaCoeff,
+            const filmSide& O,
+            const filmSide& N
+        ) const;
+
+        //- The film friction on the faces of a coupled patch, or of a
+        //- no-slip wall; the other patches keep zero
+        void patchFilmFriction
+        (
+            const volScalarField& c,
+            const volVectorField& Us,
+            label patchi,
+            scalarField& friction
+        ) const;
+
+        //- Shear rate across a face from the jump of the velocity over it,
+        //- deltaCoeff the inverse distance: the jump's part along the face
+        static scalar tangentialShearRate
+        (
+            const vector& jump,
+            const vector& n,
+            scalar deltaCoeff
+        );
 
 
 public:
@@ -138,6 +175,11 @@ public:
         const gc::closures::ModelParameters& parameters() const
         {
             return params_;
+        }
+
+        const gc::closures::Regularisation& regularisation() const
+        {
+            return regularisation_;
         }
 
         //- Re-evaluates every field from the concentration, the solid

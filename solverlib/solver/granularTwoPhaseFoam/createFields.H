@@ -55,7 +55,7 @@ autoPtr<particleResponseTime> responseTime
 
 // Optional compression of a packing's face zone, numerical (docs/numerics.md,
 // "Compressing the face zone")
-const packingCompression compression(granularProperties, c0, mesh);
+const packingCompression compression(rheology.regularisation(), c0, mesh);
 
 // Residual concentration: keeps the solid momentum equation defined where
 // c -> 0 (docs/numerics.md)
@@ -63,7 +63,7 @@ const dimensionedScalar cResidual
 (
     "cResidual",
     dimless,
-    granularProperties.lookupOrDefault<scalar>("cResidual", 1e-6)
+    rheology.regularisation().cResidual
 );
 
 Info<< "Reading field c (solid volume fraction)" << endl;

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The time-step campaign end to end on the coarse loose case at three steps:
+# each level's limits are the base spec's scaled with its step, the table
+# holds each run's own diagnostics at the report time and its step count,
+# the estimate and the figure are written, and the same command again
+# redoes nothing.
+# Usage: timestep_campaign_test.sh <work dir>
+set -euo pipefail
+source "$(dirname "$0")/../lib.sh"
+out=$1/timestep-campaign
+rm -rf "$out"
+args=(campaign timestep --out "$out" --packing loose --steps 0.004 0.002 0.001 --time 0.2
+      --set mesh.cell_size=0.006 --set geometry.tank_height=0.108)
+collapse "${args[@]}" > "$out.log" 2>&1 || { tail -30 "$out.log"; exit 1; }
+for f in timestep-loose.md timestep-loose.html timestep-loose.png timestep-loose.csv; do
+    [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
+done
+# The 2 ms level: its limits are half of the spec's (cap 1e-3 s, max_co 0.1,
+# max_delta_c 5e-4) times 4
+control=$out/runs/max_delta_t_0.002/system/controlDict
+for entry in "maxDeltaT 0.002" "maxCo 0.2" "maxCoDense 0.2" "maxDeltaC 0.001"; do
+    grep -Eq "^${entry% *} +${entry#* };" "$control" || { echo "no '$entry;' in $control"; grep -E '^max' "$control"; exit 1; }
+done
+# its row against the run's diagnostics at 0.2 s (L of c = 0.5, in cm) and
+# the steps in its log
+run=$out/runs/max_delta_t_0.002
+expected=$(awk '$1 == "0.2" { printf "%.3f", 100 * $3 }' "$run/postProcessing/collapse/0/collapseDiagnostics.dat")
+steps=$(grep -c '^Time = ' "$run/log.solver")
+row=$(grep "^| 2 | $steps |" "$out/timestep-loose.md") || { cat "$out/timestep-loose.md"; exit 1; }
+check "L(c=0.5) of the 2 ms row" "$(echo "$row" | awk -F'|' '{ gsub(/ /, "", $5); print $5 }')" near "$expected:0.0005"
+# Each level takes more steps than the one above it: a step above 2 ms can
+# land on the diagnostics' 0.01 s (a step may grow past 0.01/5 s)
+fine=$(grep -c '^Time = ' "$out/runs/max_delta_t_0.001/log.solver")
+coarse=$(grep -c '^Time = ' "$out/runs/max_delta_t_0.004/log.solver")
+[ "$fine" -gt "$steps" ] && [ "$steps" -gt "$coarse" ] \
+    || { echo "steps taken at 1, 2, 4 ms: $fine, $steps, $coarse"; exit 1; }
+check_study_page_and_rerun "$out/timestep-loose.md" "max_delta_t_0.004 max_delta_t_0.002 max_delta_t_0.001" "${args[@]}"
+echo "time-step campaign end to end and resumed: ok"
