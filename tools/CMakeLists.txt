@@ -9,6 +9,7 @@ add_library(gc_pipeline STATIC
     src/common/Suggest.cpp
     src/common/Table.cpp
     src/spec/CaseSpec.cpp
+    src/spec/KeyTable.cpp
     src/casegen/CaseWriter.cpp
     src/casegen/TwoPhaseEulerFoamCase.cpp
     src/run/CaseLock.cpp
@@ -57,6 +58,7 @@ add_library(gc_pipeline STATIC
     src/commands/closures/TaupCommand.cpp
     src/commands/extract/ExtractCommand.cpp
     src/commands/generate/GenerateCommand.cpp
+    src/commands/spec/SpecCommand.cpp
     src/commands/report/ReportCommand.cpp
     src/commands/run/RunCommand.cpp
     src/commands/validate/ValidateCommand.cpp

@@ -190,3 +190,24 @@ TEST(Cli, PlotWithoutGnuplotFailsClearly) {
     EXPECT_EQ(r.code, static_cast<int>(gc::ExitCode::Failure));
     EXPECT_NE(r.err.find("gnuplot-nox"), std::string::npos) << r.err;
 }
+
+TEST(Cli, SpecListsEveryKeyAndTheDocsPageIsItsMarkdown) {
+    const auto text = collapse({"spec"});
+    EXPECT_EQ(text.code, 0) << text.err;
+    EXPECT_NE(text.out.find("regularisation.nu_max"), std::string::npos) << text.out;
+    const auto markdown = collapse({"spec", "--markdown"});
+    EXPECT_EQ(markdown.code, 0) << markdown.err;
+    std::ifstream page(std::filesystem::path(GC_SOURCE_DIR) / "docs" / "spec-keys.md");
+    const std::string onDisk((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(markdown.out, onDisk) << "docs/spec-keys.md is stale: collapse spec --markdown > docs/spec-keys.md";
+}
+
+TEST(Cli, ARenamedSpecKeyIsRefusedWithItsNewName) {
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "gc-cli-renamed";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "old.ini") << "[regularisation]\nnuMax = 1\n";
+    const auto r = collapse({"generate", (dir / "old.ini").string(), "--out", (dir / "case").string()});
+    EXPECT_EQ(r.code, kInvalid);
+    EXPECT_NE(r.err.find("key 'regularisation.nuMax' is now 'regularisation.nu_max'"), std::string::npos) << r.err;
+}
+

@@ -121,11 +121,11 @@ TEST(CaseSpec, OutOfRangeValuesNameKeyAndRange) {
     EXPECT_NE(errorOf(loose, {"max_delta_c=0"})
                   .find("time.max_delta_c = 0 is out of range: allowed 0 < max_delta_c <= 1"),
               std::string::npos);
-    EXPECT_NE(errorOf(loose, {"packingCompression=-1"})
-                  .find("regularisation.packingCompression = -1 is out of range: allowed >= 0"),
+    EXPECT_NE(errorOf(loose, {"packing_compression=-1"})
+                  .find("parameter 'packing_compression' = -1 is out of range: allowed >= 0"),
               std::string::npos);
-    EXPECT_NE(errorOf(loose, {"packingCompressionCells=1.5"})
-                  .find("regularisation.packingCompressionCells = 1.5 is out of range: allowed a whole "
+    EXPECT_NE(errorOf(loose, {"packing_compression_cells=1.5"})
+                  .find("regularisation.packing_compression_cells = 1.5 is out of range: allowed a whole "
                         "number >= 1"),
               std::string::npos);
     EXPECT_NE(errorOf(loose, {"mixture_predictor=2"})
@@ -161,11 +161,11 @@ TEST(CaseWriter, RefusesACaseMadeFromOtherParameters) {
 
 TEST(CaseWriter, DictionariesCarryTheSpecValues) {
     const auto spec = gc::readCaseSpec(kCases / "case3-dense.ini",
-                                       {"tau_p.model=engelund", "a_E=2500", "packingCompression=1.5"});
+                                       {"tau_p.model=engelund", "a_E=2500", "packing_compression=1.5"});
     const auto files = gc::caseFiles(spec);
     EXPECT_NE(files.at("constant/granularProperties").find("type    Engelund;"), std::string::npos);
-    EXPECT_NE(files.at("constant/granularProperties").find("packingCompression      1.5;"), std::string::npos);
-    EXPECT_NE(files.at("constant/granularProperties").find("packingCompressionCells 4;"), std::string::npos);
+    EXPECT_NE(files.at("constant/granularProperties").find("packing_compression       1.5;"), std::string::npos);
+    EXPECT_NE(files.at("constant/granularProperties").find("packing_compression_cells 4;"), std::string::npos);
     EXPECT_NE(files.at("constant/granularProperties").find("a_E 2500;"), std::string::npos);
     EXPECT_NE(files.at("system/setFieldsDict").find("box (0 0 -1) (0.06 0.042 1);"), std::string::npos);
     EXPECT_NE(files.at("system/setFieldsDict").find("volScalarFieldValue c 0.58 )"), std::string::npos);

@@ -11,6 +11,7 @@
 #include "commands/generate/GenerateCommand.hpp"
 #include "commands/report/ReportCommand.hpp"
 #include "commands/run/RunCommand.hpp"
+#include "commands/spec/SpecCommand.hpp"
 #include "commands/validate/ValidateCommand.hpp"
 
 #include <fmt/ostream.h>
@@ -28,6 +29,7 @@ const std::vector<Command>& topLevelCommands() {
         {"bench", "time this solver against twoPhaseEulerFoam on the same case (run on purpose)", bench},
         {"campaign", "the validation campaign in one command (campaign validate)", campaign},
         {"generate", "write an OpenFOAM case directory from a case spec", generate},
+        {"spec", "the keys of a case spec: type, default, allowed range, meaning", spec},
         {"run", "run case directories locally, a few at a time, resumable", runCommand},
         {"extract", "turn finished runs into HDF5 files (docs/hdf5-schema.md)", extract},
         {"figures", "the paper's field figures (Figs. 4, 5) of a run, through ParaView's reader", figures},

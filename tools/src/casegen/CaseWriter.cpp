@@ -200,15 +200,7 @@ std::string fvSolution(const CaseSpec& s) {
 std::string granularProperties(const CaseSpec& s) {
     const auto& m = s.model;
     const auto& r = s.regularisation;
-    const std::string type = [&] {
-        switch (s.responseTimeModel) {
-            case closures::ResponseTimeModel::RichardsonZaki: return "RichardsonZaki";
-            case closures::ResponseTimeModel::Engelund: return "Engelund";
-            case closures::ResponseTimeModel::LeeHuang: return "LeeHuang";
-            case closures::ResponseTimeModel::LeeHuangPiecewise: return "LeeHuangPiecewise";
-        }
-        throw std::logic_error("unnamed ResponseTimeModel");
-    }();
+    const std::string type = closures::openFoamTypeOf(s.responseTimeModel);
     return foamHeader(s, "dictionary", "granularProperties") + fmt::format(
         "rho_f   {:.10g};\nnu_f    {:.10g};\nrho_s   {:.10g};\nd       {:.10g};\n\n"
         "a {:.10g}; b {:.10g}; I_o {:.10g}; eta_1 {:.10g}; eta_2 {:.10g};\n"
@@ -216,8 +208,8 @@ std::string granularProperties(const CaseSpec& s) {
         "particleResponseTime\n{{\n    type    {};\n"
         "    {}Coeffs {{ n {:.10g}; a_E {:.10g}; b_E {:.10g}; c_m {:.10g}; }}\n}}\n\n"
         "fluidTurbulence\n{{\n    type    {};\n    {}Coeffs {{ tauC {:.10g}; }}\n}}\n\n"
-        "DSmall      {:.10g};\nnuMax       {:.10g};\ncGap        {:.10g};\ncResidual   {:.10g};\n"
-        "packingCompression      {:.10g};\npackingCompressionCells {};\n\n"
+        "D_small     {:.10g};\nnu_max      {:.10g};\nc_gap       {:.10g};\nc_residual  {:.10g};\n"
+        "packing_compression       {:.10g};\npacking_compression_cells {};\n\n"
         "settledContacts\n{{\n    active      {};\n    c_settled   {:.10g};\n}}\n",
         s.material.rhoF, s.material.nuF, s.material.rhoS, s.material.d, m.a, m.b, m.I0, m.eta1,
         m.eta2, m.c0, m.cc, m.crcp, m.K, m.chi, m.Ce3, m.sigmaC, type, type, m.tauP.n, m.tauP.aE,

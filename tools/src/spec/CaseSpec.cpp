@@ -1,4 +1,5 @@
 #include "spec/CaseSpec.hpp"
+#include "spec/KeyTable.hpp"
 
 #include "common/Errors.hpp"
 #include "common/IniFile.hpp"
@@ -11,6 +12,8 @@
 #include <cctype>
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <variant>
@@ -19,130 +22,25 @@ namespace gc {
 
 namespace {
 
-// Every numeric key in one table: its name, the field it sets, its kind and
-// its allowed range. The ranges of the material and model keys are the
-// closures' own (closures::validate, shared with the solver); a range that
-// involves other keys is checked once all keys are read.
-enum class Kind { Real, Count, Switch };  // Count: whole >= 1; Switch: 0 or 1
+using namespace keys;
 
-using Field = std::variant<double*, int*>;
-using Range = std::function<std::optional<std::string>(const CaseSpec&, double)>;  // "allowed ..." if out
-
-struct NumericKey {
-    const char* name;  // "section.key"
-    std::function<Field(CaseSpec&)> field;
-    Range range;       // empty: checked by closures::validate
-    Kind kind = Kind::Real;
+// The spec's keys are snake_case; those renamed to it are refused with
+// their new name.
+const std::map<std::string, std::string> kRenamedKeys{
+    {"regularisation.DSmall", "regularisation.D_small"},
+    {"regularisation.nuMax", "regularisation.nu_max"},
+    {"regularisation.cGap", "regularisation.c_gap"},
+    {"regularisation.cResidual", "regularisation.c_residual"},
+    {"regularisation.packingCompression", "regularisation.packing_compression"},
+    {"regularisation.packingCompressionCells", "regularisation.packing_compression_cells"},
 };
 
-Range when(std::function<bool(const CaseSpec&, double)> ok, std::string allowed) {
-    return [ok = std::move(ok), allowed = std::move(allowed)](const CaseSpec& s, double v) {
-        return ok(s, v) ? std::nullopt : std::optional<std::string>(allowed);
-    };
-}
-Range positive() { return when([](const CaseSpec&, double v) { return v > 0; }, "> 0"); }
-Range fraction(const std::string& name) {
-    return when([](const CaseSpec&, double v) { return v > 0 && v <= 1; }, "0 < " + name + " <= 1");
-}
-
-#define GC_FIELD(member) [](CaseSpec& s) -> Field { return &s.member; }
-
-const std::vector<NumericKey>& numericKeys() {
-    static const std::vector<NumericKey> keys = {
-        {"material.rho_f", GC_FIELD(material.rhoF), {}},
-        {"material.nu_f", GC_FIELD(material.nuF), {}},
-        {"material.rho_s", GC_FIELD(material.rhoS), {}},
-        {"material.d", GC_FIELD(material.d), {}},
-        {"material.g", GC_FIELD(material.g), {}},
-        {"model.a", GC_FIELD(model.a), {}},
-        {"model.b", GC_FIELD(model.b), {}},
-        {"model.I_o", GC_FIELD(model.I0), {}},
-        {"model.eta_1", GC_FIELD(model.eta1), {}},
-        {"model.eta_2", GC_FIELD(model.eta2), {}},
-        {"model.c_o", GC_FIELD(model.c0), {}},
-        {"model.c_c", GC_FIELD(model.cc), {}},
-        {"model.c_rcp", GC_FIELD(model.crcp), {}},
-        {"model.K", GC_FIELD(model.K), {}},
-        {"model.chi", GC_FIELD(model.chi), {}},
-        {"model.C_e3", GC_FIELD(model.Ce3), {}},
-        {"model.sigma_c", GC_FIELD(model.sigmaC), {}},
-        {"tau_p.n", GC_FIELD(model.tauP.n), {}},
-        {"tau_p.a_E", GC_FIELD(model.tauP.aE), {}},
-        {"tau_p.b_E", GC_FIELD(model.tauP.bE), {}},
-        {"tau_p.c_m", GC_FIELD(model.tauP.cm), {}},
-        {"geometry.tank_length", GC_FIELD(geometry.tankLength), positive()},
-        {"geometry.tank_height", GC_FIELD(geometry.tankHeight), positive()},
-        {"geometry.column_width", GC_FIELD(geometry.columnWidth),
-         when([](const CaseSpec& s, double v) { return v > 0 && v < s.geometry.tankLength; },
-              "0 < width < tank_length")},
-        {"geometry.column_height", GC_FIELD(geometry.columnHeight),
-         when([](const CaseSpec& s, double v) { return v > 0 && v < s.geometry.tankHeight; },
-              "0 < height < tank_height")},
-        {"geometry.c_i", GC_FIELD(geometry.ci),
-         [](const CaseSpec& s, double v) -> std::optional<std::string> {
-             if (v > 0 && v < s.model.cc) return std::nullopt;
-             return fmt::format("0 < c_i < c_c ({:g})", s.model.cc);
-         }},
-        {"geometry.pile_slope", GC_FIELD(geometry.pileSlope),
-         [](const CaseSpec& s, double v) -> std::optional<std::string> {
-             if (s.geometry.deposit == "pile") return v >= 0 ? std::nullopt : std::optional<std::string>(">= 0");
-             return v == 0 ? std::nullopt : std::optional<std::string>("0 unless deposit = pile");
-         }},
-        {"mesh.cell_size", GC_FIELD(cellSize),
-         when([](const CaseSpec& s, double v) {
-                  return v > 0 && isMultiple(s.geometry.tankLength, v) && isMultiple(s.geometry.tankHeight, v);
-              },
-              "> 0, dividing tank_length and tank_height")},
-        {"time.end", GC_FIELD(time.end), positive()},
-        {"time.write_interval", GC_FIELD(time.writeInterval), positive()},
-        {"time.diagnostics_interval", GC_FIELD(time.diagnosticsInterval), positive()},
-        {"time.max_co", GC_FIELD(time.maxCo), fraction("max_co")},
-        {"time.max_co_dense", GC_FIELD(time.maxCoDense), fraction("max_co_dense")},
-        {"time.max_delta_c", GC_FIELD(time.maxDeltaC), fraction("max_delta_c")},
-        {"time.max_delta_t", GC_FIELD(time.maxDeltaT),
-         when([](const CaseSpec& s, double v) { return v > s.time.minDeltaT && s.time.minDeltaT > 0; },
-              "> min_delta_t > 0")},
-        {"time.min_delta_t", GC_FIELD(time.minDeltaT), positive()},
-        {"time.outer_correctors", GC_FIELD(time.outerCorrectors), {}, Kind::Count},
-        {"time.mixture_predictor", GC_FIELD(time.mixturePredictor), {}, Kind::Switch},
-        {"regularisation.DSmall", GC_FIELD(regularisation.DSmall), positive()},
-        {"regularisation.nuMax", GC_FIELD(regularisation.nuMax), positive()},
-        {"regularisation.cGap", GC_FIELD(regularisation.cGap),
-         when([](const CaseSpec& s, double v) { return v > 0 && v < s.model.cc; }, "0 < cGap < c_c")},
-        {"regularisation.cResidual", GC_FIELD(regularisation.cResidual),
-         when([](const CaseSpec&, double v) { return v > 0 && v < 1e-2; }, "0 < cResidual < 0.01")},
-        {"regularisation.packingCompression", GC_FIELD(regularisation.packingCompression),
-         when([](const CaseSpec&, double v) { return v >= 0; }, ">= 0")},
-        {"regularisation.packingCompressionCells", GC_FIELD(regularisation.packingCompressionCells), {},
-         Kind::Count},
-        {"settled_contacts.active", GC_FIELD(settledContacts.active), {}, Kind::Switch},
-        {"settled_contacts.c_settled", GC_FIELD(settledContacts.coeffs.cSettled), {}},
-        {"turbulence.tau_c", GC_FIELD(turbulence.tauC), positive()},
-        {"turbulence.k", GC_FIELD(turbulence.k0), positive()},
-        {"turbulence.epsilon", GC_FIELD(turbulence.epsilon0), positive()},
-    };
-    return keys;
-}
-
-#undef GC_FIELD
-
-double valueOf(const Field& f) {
-    return std::visit([](auto* p) { return static_cast<double>(*p); }, f);
-}
-
-// Keys that are not numbers.
-constexpr const char* kNameKey = "case.name";
-constexpr const char* kModelKey = "tau_p.model";
-constexpr const char* kProbesKey = "probes.bed";
-constexpr const char* kTurbulenceKey = "turbulence.model";
-const std::vector<std::string> kTurbulenceModels{"laminar", "LaunderSharma"};
-constexpr const char* kDepositKey = "geometry.deposit";
-const std::vector<std::string> kDeposits{"column", "pile"};
-
-std::vector<std::string> allKeys() {
-    std::vector<std::string> keys{kNameKey, kModelKey, kProbesKey, kTurbulenceKey, kDepositKey};
-    for (const auto& k : numericKeys()) keys.emplace_back(k.name);
-    return keys;
+void refuseRenamed(const std::string& where, const std::string& key) {
+    for (const auto& [old, now] : kRenamedKeys) {
+        if (key == old || key == old.substr(old.find('.') + 1)) {
+            throw InputError(fmt::format("{}: key '{}' is now '{}'", where, key, now));
+        }
+    }
 }
 
 // OpenFOAM reads no scalar beyond 1e300 (doubleScalarVGREAT): a case with
@@ -179,6 +77,7 @@ std::string resolveKey(const std::string& where, const std::string& key) {
         }
         if (matches.size() == 1) return matches.front();
     }
+    refuseRenamed(where, key);
     std::string message = fmt::format("{}: unknown key '{}'", where, key);
     if (auto guess = closestMatch(key, keys)) message += fmt::format(" (did you mean '{}'?)", *guess);
     throw InputError(message + fmt::format("; valid keys: {}", fmt::join(keys, ", ")));
@@ -218,11 +117,7 @@ void require(bool ok, const std::string& where, const std::string& key, double v
 void setNumber(const NumericKey& k, const Field& f, const std::string& where, double v) {
     if (k.kind == Kind::Count) require(v >= 1 && v == std::floor(v), where, k.name, v, "a whole number >= 1");
     if (k.kind == Kind::Switch) require(v == 0 || v == 1, where, k.name, v, "0 or 1");
-    if (const auto* real = std::get_if<double*>(&f)) {
-        **real = v;
-    } else {
-        *std::get<int*>(f) = static_cast<int>(v);
-    }
+    setValue(f, v);
 }
 
 void assign(CaseSpec& spec, const std::string& where, const std::string& key,
@@ -237,9 +132,9 @@ void assign(CaseSpec& spec, const std::string& where, const std::string& key,
             throw InputError(fmt::format("{}: {}: {}", where, full, e.what()));
         }
     } else if (full == kTurbulenceKey) {
-        spec.turbulence.model = oneOf(where, full, value, kTurbulenceModels);
+        spec.turbulence.model = oneOf(where, full, value, turbulenceModels());
     } else if (full == kDepositKey) {
-        spec.geometry.deposit = oneOf(where, full, value, kDeposits);
+        spec.geometry.deposit = oneOf(where, full, value, deposits());
     } else if (full == kProbesKey) {
         spec.bedProbes = parseList(where, full, value);
     } else {
@@ -251,9 +146,7 @@ void assign(CaseSpec& spec, const std::string& where, const std::string& key,
 
 void validate(const CaseSpec& s, const std::string& where) {
     try {
-        closures::validate(s.material);
-        closures::validate(s.model);
-        closures::validate(s.settledContacts.coeffs, s.model);
+        validateClosures(s);
     } catch (const closures::ParameterError& e) {
         throw InputError(fmt::format("{}: {}", where, e.what()));
     }
@@ -267,6 +160,8 @@ void validate(const CaseSpec& s, const std::string& where) {
         require(x > 0 && x < s.geometry.tankLength, where, "probes.bed", x, "inside (0, tank_length)");
     }
 }
+
+// The allowed values of a key the closures check, in their own words: the
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "closures/Parameters.hpp"
+#include "closures/Regularisation.hpp"
 #include "closures/ResponseTime.hpp"
 #include "closures/SettledContacts.hpp"
 
@@ -46,14 +47,7 @@ struct CaseSpec {
         int outerCorrectors = 3;
         int mixturePredictor = 1;  // 1: mixture predictor + SIMPLEC, 0: neither
     } time;
-    struct Regularisation {
-        double DSmall = 1e-6;
-        double nuMax = 10.0;
-        double cGap = 1e-3;
-        double cResidual = 1e-6;
-        double packingCompression = 0.0;     // C of the face-zone compression; 0: off
-        int packingCompressionCells = 4;     // its reach beyond a packed cell
-    } regularisation;
+    closures::Regularisation regularisation;  // defaults and ranges shared with the solver
     // Contacts of grains that come to rest below c_o (docs/physics.md,
     // "Settled contacts"); not the paper's model, off by default.
     struct SettledContacts {
@@ -76,6 +70,18 @@ struct CaseSpec {
 // validates. Throws InputError naming the file, the key and the allowed
 // values or range.
 CaseSpec readCaseSpec(const std::filesystem::path& path, const std::vector<std::string>& overrides);
+
+// One key of a case spec as `collapse spec` prints it and docs/spec-keys.md
+// lists it: the table the spec is read and checked by.
+struct SpecKey {
+    std::string name;          // "section.key"
+    std::string type;          // number, integer, switch, choice, text or list
+    std::string defaultValue;  // with no entry in the file
+    std::string allowed;       // the range or the choices, as errors state them
+    std::string meaning;       // one line, with its unit and equation
+    std::string entry;         // where the generated case carries it ("file: keyword"), or ""
+};
+const std::vector<SpecKey>& specKeys();
 
 // Whether `length` is a whole number of cells of size `cell` (to 1e-6 of a cell).
 bool isMultiple(double length, double cell);

@@ -15,7 +15,7 @@ int generate(const Args& args, Context& ctx) {
     std::vector<std::string> overrides;
     po::options_description desc("options");
     desc.add_options()
-        ("spec", po::value(&spec)->required(), "case spec (INI; see cases/*.ini)")
+        ("spec", po::value(&spec)->required(), "case spec (INI; see cases/*.ini; its keys: collapse spec)")
         ("out", po::value(&out)->required(), "case directory to write")
         ("set", po::value(&overrides)->composing(), "override a spec value: key=value or section.key=value (repeatable)");
     po::positional_options_description positional;

@@ -1,0 +1,294 @@
+#include "spec/KeyTable.hpp"
+
+#include "closures/Parameters.hpp"
+#include "closures/Regularisation.hpp"
+#include "closures/SettledContacts.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace gc {
+
+namespace {
+
+using keys::Field;
+using keys::Kind;
+using keys::NumericKey;
+using keys::Range;
+
+Range when(std::function<bool(const CaseSpec&, double)> ok, std::string allowed) {
+    return [ok = std::move(ok), allowed = std::move(allowed)](const CaseSpec& s, double v) {
+        return ok(s, v) ? std::nullopt : std::optional<std::string>(allowed);
+    };
+}
+Range positive() { return when([](const CaseSpec&, double v) { return v > 0; }, "> 0"); }
+Range fraction(const std::string& name) {
+    return when([](const CaseSpec&, double v) { return v > 0 && v <= 1; }, "0 < " + name + " <= 1");
+}
+const Range kClosures;  // the closures check it
+
+}  // namespace
+
+namespace keys {
+
+
+// Every numeric key in one table: its name, the field it sets, its kind, its
+// allowed range, its meaning and where the generated case carries it. The
+// ranges of the material, model and regularisation keys are the closures'
+// own (closures::validate, shared with the solver); a range that involves
+// other keys is checked once all keys are read.
+
+#define GC_FIELD(member) [](CaseSpec& s) -> Field { return &s.member; }
+constexpr Kind R = Kind::Real;
+
+const std::vector<NumericKey>& numericKeys() {
+    static const std::vector<NumericKey> keys = {
+        {"material.rho_f", GC_FIELD(material.rhoF), kClosures, R, "fluid density [kg/m3] (Table 2)",
+         "granularProperties: rho_f"},
+        {"material.nu_f", GC_FIELD(material.nuF), kClosures, R, "fluid kinematic viscosity [m2/s]",
+         "granularProperties: nu_f"},
+        {"material.rho_s", GC_FIELD(material.rhoS), kClosures, R, "grain density [kg/m3]",
+         "granularProperties: rho_s"},
+        {"material.d", GC_FIELD(material.d), kClosures, R, "grain diameter [m]", "granularProperties: d"},
+        {"material.g", GC_FIELD(material.g), kClosures, R, "gravity [m/s2], downwards", "g: value"},
+        {"model.a", GC_FIELD(model.a), kClosures, R,
+         "weight of the inertial number in I = I_v + a I_i^2, Eq. (14) (Table 1)", "granularProperties: a"},
+        {"model.b", GC_FIELD(model.b), kClosures, R, "dilatancy coefficient, Eqs. (15), (16)",
+         "granularProperties: b"},
+        {"model.I_o", GC_FIELD(model.I0), kClosures, R, "I_o of the friction law, Eq. (14)",
+         "granularProperties: I_o"},
+        {"model.eta_1", GC_FIELD(model.eta1), kClosures, R, "static friction coefficient, Eq. (14)",
+         "granularProperties: eta_1"},
+        {"model.eta_2", GC_FIELD(model.eta2), kClosures, R, "limiting friction coefficient, Eq. (14)",
+         "granularProperties: eta_2"},
+        {"model.c_o", GC_FIELD(model.c0), kClosures, R, "onset of enduring contacts, Eq. (13)",
+         "granularProperties: c_o"},
+        {"model.c_c", GC_FIELD(model.cc), kClosures, R, "critical concentration, Eqs. (15), (16)",
+         "granularProperties: c_c"},
+        {"model.c_rcp", GC_FIELD(model.crcp), kClosures, R, "random close packing, Eq. (13)",
+         "granularProperties: c_rcp"},
+        {"model.K", GC_FIELD(model.K), kClosures, R, "contact stiffness of Eq. (13) [Pa]",
+         "granularProperties: K"},
+        {"model.chi", GC_FIELD(model.chi), kClosures, R, "exponent of Eq. (13)", "granularProperties: chi"},
+        {"model.C_e3", GC_FIELD(model.Ce3), kClosures, R, "particle damping of epsilon, Eq. (6)",
+         "granularProperties: C_e3"},
+        {"model.sigma_c", GC_FIELD(model.sigmaC), kClosures, R,
+         "turbulent Schmidt number of the grains, Eqs. (2), (4)-(6)", "granularProperties: sigma_c"},
+        {"tau_p.n", GC_FIELD(model.tauP.n), kClosures, R, "Richardson-Zaki exponent, Eq. (20)",
+         "granularProperties: n"},
+        {"tau_p.a_E", GC_FIELD(model.tauP.aE), kClosures, R, "Engelund's linear coefficient, Eq. (24)",
+         "granularProperties: a_E"},
+        {"tau_p.b_E", GC_FIELD(model.tauP.bE), kClosures, R, "Engelund's quadratic coefficient, Eq. (24)",
+         "granularProperties: b_E"},
+        {"tau_p.c_m", GC_FIELD(model.tauP.cm), kClosures, R, "Camenen's maximum concentration, Eq. (25)",
+         "granularProperties: c_m"},
+        {"geometry.tank_length", GC_FIELD(geometry.tankLength), positive(), R, "length of the tank [m]",
+         "blockMeshDict: vertices"},
+        {"geometry.tank_height", GC_FIELD(geometry.tankHeight), positive(), R, "height of the tank [m]",
+         "blockMeshDict: vertices"},
+        {"geometry.column_width", GC_FIELD(geometry.columnWidth),
+         when([](const CaseSpec& s, double v) { return v > 0 && v < s.geometry.tankLength; },
+              "0 < width < tank_length"),
+         R, "width of the column at the left wall [m]", "setFieldsDict: box"},
+        {"geometry.column_height", GC_FIELD(geometry.columnHeight),
+         when([](const CaseSpec& s, double v) { return v > 0 && v < s.geometry.tankHeight; },
+              "0 < height < tank_height"),
+         R, "height of the column, or of the pile at the wall [m]", "setFieldsDict: box"},
+        {"geometry.c_i", GC_FIELD(geometry.ci),
+         [](const CaseSpec& s, double v) -> std::optional<std::string> {
+             if (v > 0 && v < s.model.cc) return std::nullopt;
+             return fmt::format("0 < c_i < c_c ({:g})", s.model.cc);
+         },
+         R, "initial concentration of the column (Table 2)", "setFieldsDict: fieldValues"},
+        {"geometry.pile_slope", GC_FIELD(geometry.pileSlope),
+         [](const CaseSpec& s, double v) -> std::optional<std::string> {
+             if (s.geometry.deposit == "pile") return v >= 0 ? std::nullopt : std::optional<std::string>(">= 0");
+             return v == 0 ? std::nullopt : std::optional<std::string>("0 unless deposit = pile");
+         },
+         R, "slope of the pile's surface (dy/dx); 0: a flat bed", "0/c: internalField"},
+        {"mesh.cell_size", GC_FIELD(cellSize),
+         when([](const CaseSpec& s, double v) {
+                  return v > 0 && isMultiple(s.geometry.tankLength, v) && isMultiple(s.geometry.tankHeight, v);
+              },
+              "> 0, dividing tank_length and tank_height"),
+         R, "side of the square cells [m]", "blockMeshDict: blocks"},
+        {"time.end", GC_FIELD(time.end), positive(), R, "simulated time at which the run ends [s]",
+         "controlDict: endTime"},
+        {"time.write_interval", GC_FIELD(time.writeInterval), positive(), R,
+         "simulated time between written fields [s]", "controlDict: writeInterval"},
+        {"time.diagnostics_interval", GC_FIELD(time.diagnosticsInterval), positive(), R,
+         "simulated time between rows of H, L, c_max, p_d and the probes [s]", "controlDict: collapseDiagnostics"},
+        {"time.max_co", GC_FIELD(time.maxCo), fraction("max_co"), R, "largest Courant number of a step",
+         "controlDict: maxCo"},
+        {"time.max_co_dense", GC_FIELD(time.maxCoDense), fraction("max_co_dense"), R,
+         "largest Courant number of the solid where c > c_o", "controlDict: maxCoDense"},
+        {"time.max_delta_c", GC_FIELD(time.maxDeltaC), fraction("max_delta_c"), R,
+         "largest change of c in a step where c > c_o", "controlDict: maxDeltaC"},
+        {"time.max_delta_t", GC_FIELD(time.maxDeltaT),
+         when([](const CaseSpec& s, double v) { return v > s.time.minDeltaT && s.time.minDeltaT > 0; },
+              "> min_delta_t > 0"),
+         R, "largest time step [s]", "controlDict: maxDeltaT"},
+        {"time.min_delta_t", GC_FIELD(time.minDeltaT), positive(), R,
+         "smallest time step: a run that needs less has diverged and stops [s]", "controlDict: minDeltaT"},
+        {"time.outer_correctors", GC_FIELD(time.outerCorrectors), {}, Kind::Count,
+         "PIMPLE outer iterations of a step", "fvSolution: nOuterCorrectors"},
+        {"time.mixture_predictor", GC_FIELD(time.mixturePredictor), {}, Kind::Switch,
+         "1: the mixture momentum predictor with SIMPLEC; 0: neither", "fvSolution: momentumPredictor"},
+        {"regularisation.D_small", GC_FIELD(regularisation.DSmall), kClosures, R,
+         "shear-rate floor of Eqs. (14)-(17) [1/s]", "granularProperties: D_small"},
+        {"regularisation.nu_max", GC_FIELD(regularisation.nuMax), kClosures, R,
+         "cap of nu_s, Eq. (17): the creep of a resting packing [m2/s]", "granularProperties: nu_max"},
+        {"regularisation.c_gap", GC_FIELD(regularisation.cGap), kClosures, R,
+         "Eq. (16) is evaluated at c <= c_c - c_gap", "granularProperties: c_gap"},
+        {"regularisation.c_residual", GC_FIELD(regularisation.cResidual), kClosures, R,
+         "floor of c where the solid momentum equation divides by it", "granularProperties: c_residual"},
+        {"regularisation.packing_compression", GC_FIELD(regularisation.packingCompression), kClosures, R,
+         "coefficient of the face-zone compression (numerical); 0: off", "granularProperties: packing_compression"},
+        {"regularisation.packing_compression_cells", GC_FIELD(regularisation.packingCompressionCells), kClosures,
+         Kind::Count, "reach of the face-zone compression beyond a packed cell [cells]",
+         "granularProperties: packing_compression_cells"},
+        {"settled_contacts.active", GC_FIELD(settledContacts.active), {}, Kind::Switch,
+         "1: grains at rest below c_o take Eq. (13) from the c they settled at (not the paper's model)",
+         "granularProperties: active"},
+        {"settled_contacts.c_settled", GC_FIELD(settledContacts.coeffs.cSettled), kClosures, R,
+         "the loosest c at which grains at rest touch", "granularProperties: c_settled"},
+        {"turbulence.tau_c", GC_FIELD(turbulence.tauC), positive(), R, "collision time scale of Eq. (7) [s]",
+         "granularProperties: tauC"},
+        {"turbulence.k", GC_FIELD(turbulence.k0), positive(), R, "initial turbulent kinetic energy [m2/s2]",
+         "0/k: internalField"},
+        {"turbulence.epsilon", GC_FIELD(turbulence.epsilon0), positive(), R, "initial dissipation rate [m2/s3]",
+         "0/epsilon: internalField"},
+    };
+    return keys;
+}
+
+#undef GC_FIELD
+
+void setValue(const Field& f, double v) {
+    if (const auto* real = std::get_if<double*>(&f)) {
+        **real = v;
+    } else {
+        *std::get<int*>(f) = static_cast<int>(v);
+    }
+}
+
+double valueOf(const Field& f) {
+    return std::visit([](auto* p) { return static_cast<double>(*p); }, f);
+}
+
+const std::vector<std::string>& turbulenceModels() {
+    static const std::vector<std::string> models{"laminar", "LaunderSharma"};
+    return models;
+}
+
+const std::vector<std::string>& deposits() {
+    static const std::vector<std::string> kinds{"column", "pile"};
+    return kinds;
+}
+
+std::vector<std::string> allKeys() {
+    std::vector<std::string> names{kNameKey, kModelKey, kProbesKey, kTurbulenceKey, kDepositKey};
+    for (const auto& k : numericKeys()) names.emplace_back(k.name);
+    return names;
+}
+
+void validateClosures(const CaseSpec& s) {
+    closures::validate(s.material);
+    closures::validate(s.model);
+    closures::validate(s.regularisation, s.model);
+    closures::validate(s.settledContacts.coeffs, s.model);
+}
+
+}  // namespace keys
+
+namespace {
+
+using namespace keys;
+
+// message of closures::validate for a value no range admits (NaN, or an
+// infinity where NaN trips an earlier check first).
+std::string closuresAllowed(const NumericKey& k) {
+    const std::string symbol = std::string(k.name).substr(std::string(k.name).find('.') + 1);
+    for (const double probe : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                               -std::numeric_limits<double>::infinity()}) {
+        CaseSpec s;
+        setValue(k.field(s), probe);
+        try {
+            validateClosures(s);
+        } catch (const closures::ParameterError& e) {
+            if (e.name() == symbol) return e.allowed();
+        }
+    }
+    throw std::logic_error(fmt::format("the closures check no range of {}", k.name));
+}
+
+std::string allowedOf(const NumericKey& k) {
+    if (k.kind == Kind::Count) return "a whole number >= 1";
+    if (k.kind == Kind::Switch) return "0 or 1";
+    if (!k.range) return closuresAllowed(k);
+    return k.range(CaseSpec{}, std::numeric_limits<double>::quiet_NaN()).value_or("any");
+}
+
+const char* typeOf(Kind kind) {
+    switch (kind) {
+        case Kind::Real: return "number";
+        case Kind::Count: return "integer";
+        case Kind::Switch: return "switch";
+    }
+    throw std::logic_error("unnamed Kind");
+}
+
+SpecKey describe(const NumericKey& k) {
+    CaseSpec defaults;
+    return {k.name, typeOf(k.kind), fmt::format("{:g}", valueOf(k.field(defaults))), allowedOf(k), k.meaning,
+            k.entry};
+}
+
+// The keys that are not numbers, described.
+std::vector<SpecKey> otherKeys() {
+    const CaseSpec d;
+    return {
+        {kNameKey, "text", d.name, "letters, digits, '-', '_' and '.', not starting with '.'",
+         "the case's name: its directory's .foam file and its label in reports", ""},
+        {kModelKey, "choice", closures::toString(d.responseTimeModel),
+         fmt::format("{}", fmt::join(closures::responseTimeModelNames(), ", ")),
+         "the particle response time: rz Eq. (23), engelund Eq. (24), new Eq. (27), c1 Eq. (C.1)",
+         "granularProperties: type"},
+        {kDepositKey, "choice", d.geometry.deposit, fmt::format("{}", fmt::join(deposits(), ", ")),
+         "column: the collapse of Table 2; pile: a deposit at rest (the static-balance benchmark)", ""},
+        {kProbesKey, "list", fmt::format("{}", fmt::join(d.bedProbes, " ")), "each inside (0, tank_length)",
+         "x of the pore-pressure probes on the bed [m]", "controlDict: bedProbes"},
+        {kTurbulenceKey, "choice", d.turbulence.model, fmt::format("{}", fmt::join(turbulenceModels(), ", ")),
+         "the fluid's turbulence: none, or Launder-Sharma k-epsilon with the particle terms, Eqs. (5)-(6)",
+         "granularProperties: type"},
+    };
+}
+
+// Sections in the order of a spec file.
+std::size_t sectionRank(const std::string& key) {
+    static const std::vector<std::string> order{"case",  "material", "model",          "tau_p",
+                                                "geometry", "mesh", "time", "regularisation",
+                                                "settled_contacts", "probes", "turbulence"};
+    const auto section = key.substr(0, key.find('.'));
+    return static_cast<std::size_t>(std::find(order.begin(), order.end(), section) - order.begin());
+}
+
+}  // namespace
+
+const std::vector<SpecKey>& specKeys() {
+    static const std::vector<SpecKey> keys = [] {
+        std::vector<SpecKey> all = otherKeys();
+        for (const auto& k : numericKeys()) all.push_back(describe(k));
+        std::stable_sort(all.begin(), all.end(), [](const SpecKey& a, const SpecKey& b) {
+            return sectionRank(a.name) < sectionRank(b.name);
+        });
+        return all;
+    }();
+    return keys;
+}
+
+}  // namespace gc
