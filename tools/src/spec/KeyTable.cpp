@@ -45,8 +45,7 @@ namespace keys {
 #define GC_FIELD(member) [](CaseSpec& s) -> Field { return &s.member; }
 constexpr Kind R = Kind::Real;
 
-const std::vector<NumericKey>& numericKeys() {
-    static const std::vector<NumericKey> keys = {
+const std::vector<NumericKey> kNumericKeys = {
         {"material.rho_f", GC_FIELD(material.rhoF), kClosures, R, "fluid density [kg/m3] (Table 2)",
          "granularProperties: rho_f"},
         {"material.nu_f", GC_FIELD(material.nuF), kClosures, R, "fluid kinematic viscosity [m2/s]",
@@ -162,9 +161,9 @@ const std::vector<NumericKey>& numericKeys() {
          "0/k: internalField"},
         {"turbulence.epsilon", GC_FIELD(turbulence.epsilon0), positive(), R, "initial dissipation rate [m2/s3]",
          "0/epsilon: internalField"},
-    };
-    return keys;
-}
+};
+
+const std::vector<NumericKey>& numericKeys() { return kNumericKeys; }
 
 #undef GC_FIELD
 
@@ -230,7 +229,8 @@ std::string allowedOf(const NumericKey& k) {
     if (k.kind == Kind::Count) return "a whole number >= 1";
     if (k.kind == Kind::Switch) return "0 or 1";
     if (!k.range) return closuresAllowed(k);
-    return k.range(CaseSpec{}, std::numeric_limits<double>::quiet_NaN()).value_or("any");
+    const CaseSpec defaults;
+    return k.range(defaults, std::numeric_limits<double>::quiet_NaN()).value_or("any");
 }
 
 const char* typeOf(Kind kind) {

@@ -78,6 +78,42 @@ void misfitFigure(const std::vector<Evaluation>& evaluations, const fs::path& ou
                                   name));
 }
 
+// What the calibration page reports besides the history of the runs.
+struct CalibrationSummary {
+    std::string packing, other;
+    std::vector<std::string> parameters;
+    std::vector<Factor> factors;
+    std::vector<std::string> fitted;
+    double fitEnd, checkEnd, cellSize;
+    int evaluations;
+    double otherBase, otherFitted;  // the other packing's misfit with the spec's and the fitted values
+};
+
+std::string calibrationPage(const CalibrationSummary& c, const std::vector<Evaluation>& history,
+                            const Evaluation& best, const std::string& name) {
+    std::string cols;
+    for (std::size_t i = 0; i < c.parameters.size(); ++i) cols += "---|";
+    std::string md = fmt::format(
+        "# Calibration of {} against the {} experiment\n\n"
+        "Misfit: RMS of the c = 0.1 front against the visible front, plus the mean RMS of the c = 0.5 "
+        "surface against each measured free surface, in cm; runs to {:g} s on cells of {:g} m; Nelder-Mead "
+        "(NLopt) from the spec's values, at most {} runs; a failed run shows -.\n\n| run | {} | misfit [cm] |\n|---|{}\n",
+        fmt::join(c.parameters, ", "), c.packing, c.fitEnd, c.cellSize, c.evaluations, fmt::join(c.parameters, " | "),
+        cols + "---|");
+    for (std::size_t i = 0; i < history.size(); ++i) {
+        std::vector<std::string> values;
+        for (std::size_t f = 0; f < c.factors.size(); ++f) values.push_back(factorValue(c.factors[f], history[i].u[f]));
+        md += fmt::format("| {}{} | {} | {} |\n", i, &history[i] == &best ? " (best)" : "", fmt::join(values, " | "),
+                          cm(history[i].misfit < kFailedMisfit ? history[i].misfit : std::nan("")));
+    }
+    md += fmt::format("\nFitted: {} (calibrated-{}.ini). Misfit {} cm against {} cm with the spec's values.\n\n"
+                      "The {} packing to {:g} s with the fitted values: misfit {} cm, against {} cm with the "
+                      "spec's values.\n\n![misfit]({}.png)\n",
+                      fmt::join(c.fitted, ", "), c.packing, cm(best.misfit), cm(history.front().misfit), c.other,
+                      c.checkEnd, cm(c.otherFitted), cm(c.otherBase), name);
+    return md;
+}
+
 }  // namespace
 
 int calibrateCampaign(const Args& args, Context& ctx) {
@@ -137,12 +173,10 @@ int calibrateCampaign(const Args& args, Context& ctx) {
     const auto best = std::min_element(history.begin(), history.end(),
                                        [](const Evaluation& a, const Evaluation& b) { return a.misfit < b.misfit; });
     const auto fitted = factorOverrides(factors, best->u);
+    auto fittedOverrides = s.overrides;
+    fittedOverrides.insert(fittedOverrides.end(), fitted.begin(), fitted.end());
     writeFileAtomically(fs::path(out) / fmt::format("calibrated-{}.ini", packing),
-                        canonicalText(readCaseSpec(specFile, [&] {
-                            auto o = s.overrides;
-                            o.insert(o.end(), fitted.begin(), fitted.end());
-                            return o;
-                        }())));
+                        canonicalText(readCaseSpec(specFile, fittedOverrides)));
 
     // The other packing with the spec's values and with the fitted ones
     const auto otherBase = misfitOf(s, other, {}, "check-" + other + "-base", checkEnd, common.cases, ctx);
@@ -150,24 +184,9 @@ int calibrateCampaign(const Args& args, Context& ctx) {
     if (!otherBase || !otherFitted) return static_cast<int>(ExitCode::Interrupted);
 
     const std::string name = "calibration-" + packing;
-    std::string md = fmt::format(
-        "# Calibration of {} against the {} experiment\n\n"
-        "Misfit: RMS of the c = 0.1 front against the visible front, plus the mean RMS of the c = 0.5 "
-        "surface against each measured free surface, in cm; runs to {:g} s on cells of {:g} m; Nelder-Mead "
-        "(NLopt) from the spec's values, at most {} runs; a failed run shows -.\n\n| run | {} | misfit [cm] |\n|---|{}---|\n",
-        fmt::join(parameters, ", "), packing, fitEnd, cellSize, evaluations, fmt::join(parameters, " | "),
-        [&] { std::string cols; for (std::size_t i = 0; i < parameters.size(); ++i) cols += "---|"; return cols; }());
-    for (std::size_t i = 0; i < history.size(); ++i) {
-        std::vector<std::string> values;
-        for (std::size_t f = 0; f < factors.size(); ++f) values.push_back(factorValue(factors[f], history[i].u[f]));
-        md += fmt::format("| {}{} | {} | {} |\n", i, &history[i] == &*best ? " (best)" : "", fmt::join(values, " | "),
-                          cm(history[i].misfit < kFailedMisfit ? history[i].misfit : std::nan("")));
-    }
-    md += fmt::format("\nFitted: {} (calibrated-{}.ini). Misfit {} cm against {} cm with the spec's values.\n\n"
-                      "The {} packing to {:g} s with the fitted values: misfit {} cm, against {} cm with the "
-                      "spec's values.\n\n![misfit]({}.png)\n",
-                      fmt::join(fitted, ", "), packing, cm(best->misfit), cm(history.front().misfit), other,
-                      checkEnd, cm(*otherFitted), cm(*otherBase), name);
+    const std::string md = calibrationPage({packing, other, parameters, factors, fitted, fitEnd, checkEnd, cellSize,
+                                            evaluations, *otherBase, *otherFitted},
+                                           history, *best, name);
     misfitFigure(history, out, name);
     publishCampaignPage(out, name, md, RunSummary{}, history.size() + 2, ctx);
     return 0;
