@@ -1,8 +1,14 @@
 #include "Turbulence.hpp"
 
+#include "Parameters.hpp"
+
 #include <cmath>
 
 namespace gc::closures {
+
+void validate(const TurbulenceCoupling& t) {
+    if (!(t.tauC > 0)) throw ParameterError("tau_c", t.tauC, "> 0");
+}
 
 double turbulenceReynolds(double k, double epsilon, double nu) {
     return epsilon > 0.0 ? k * k / (nu * epsilon) : 0.0;

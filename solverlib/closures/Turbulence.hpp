@@ -6,6 +6,14 @@
 
 namespace gc::closures {
 
+// The coupling of the grains to the fluid's turbulence, Eq. (7).
+struct TurbulenceCoupling {
+    double tauC = 1e30;  // collision time scale [s]; the default: collisions never limit alpha
+};
+
+// Throws ParameterError ("tau_c") unless tauC > 0.
+void validate(const TurbulenceCoupling& t);
+
 // Launder-Sharma constants (the paper keeps them, Sect. 2.1).
 struct LaunderSharmaConstants {
     double Cmu = 0.09;

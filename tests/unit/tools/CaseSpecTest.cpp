@@ -79,7 +79,7 @@ TEST(CaseSpec, OutOfRangeValuesNameKeyAndRange) {
     EXPECT_NE(errorOf(loose, {"c_i=0.59"}).find("geometry.c_i = 0.59 is out of range: allowed 0 < c_i < c_c (0.585)"),
               std::string::npos)
         << errorOf(loose, {"c_i=0.59"});
-    EXPECT_NE(errorOf(loose, {"c_o=0.6"}).find("parameter 'c_o' = 0.6 is out of range"),
+    EXPECT_NE(errorOf(loose, {"c_o=0.6"}).find("model.c_o = 0.6 is out of range: allowed 0 < c_o < c_c (0.585)"),
               std::string::npos);
     EXPECT_NE(errorOf(loose, {"cell_size=0.007"}).find("mesh.cell_size = 0.007 is out of range"),
               std::string::npos);
@@ -91,7 +91,7 @@ TEST(CaseSpec, OutOfRangeValuesNameKeyAndRange) {
         << errorOf(loose, {"nu_f=1e308"});
     EXPECT_NO_THROW(gc::readCaseSpec(loose, {"tau_c=1e300"}));
     // The settled-contacts range is the closures' own, which the solver checks too
-    EXPECT_NE(errorOf(loose, {"c_settled=0.6"}).find("parameter 'c_settled' = 0.6 is out of range"),
+    EXPECT_NE(errorOf(loose, {"c_settled=0.6"}).find("settled_contacts.c_settled = 0.6 is out of range"),
               std::string::npos)
         << errorOf(loose, {"c_settled=0.6"});
     EXPECT_NE(errorOf(loose, {"tau_p.model=stokes"}).find("valid models are rz, engelund, new, c1"),
@@ -122,7 +122,7 @@ TEST(CaseSpec, OutOfRangeValuesNameKeyAndRange) {
                   .find("time.max_delta_c = 0 is out of range: allowed 0 < max_delta_c <= 1"),
               std::string::npos);
     EXPECT_NE(errorOf(loose, {"packing_compression=-1"})
-                  .find("parameter 'packing_compression' = -1 is out of range: allowed >= 0"),
+                  .find("regularisation.packing_compression = -1 is out of range: allowed >= 0"),
               std::string::npos);
     EXPECT_NE(errorOf(loose, {"packing_compression_cells=1.5"})
                   .find("regularisation.packing_compression_cells = 1.5 is out of range: allowed a whole "
@@ -195,7 +195,7 @@ TEST(CaseWriter, TurbulenceModelAndItsFields) {
     EXPECT_EQ(laminar.count("0/k"), 0u);
     const auto turbulent = gc::caseFiles(gc::readCaseSpec(
         kCases / "case2-loose.ini", {"turbulence.model=LaunderSharma", "turbulence.k=2e-8", "tau_c=0.5"}));
-    EXPECT_NE(turbulent.at("constant/granularProperties").find("LaunderSharmaCoeffs { tauC 0.5; }"),
+    EXPECT_NE(turbulent.at("constant/granularProperties").find("LaunderSharmaCoeffs { tau_c 0.5; }"),
               std::string::npos);
     EXPECT_NE(turbulent.at("0/k").find("internalField   uniform 2e-08;"), std::string::npos);
     EXPECT_EQ(turbulent.count("0/epsilon"), 1u);

@@ -148,6 +148,14 @@ void validate(const CaseSpec& s, const std::string& where) {
     try {
         validateClosures(s);
     } catch (const closures::ParameterError& e) {
+        // Named as the spec names it: the closures' symbol is the key's last part
+        CaseSpec copy = s;
+        for (const auto& k : numericKeys()) {
+            const std::string name = k.name;
+            if (name.substr(name.find('.') + 1) == e.name()) {
+                require(false, where, name, valueOf(k.field(copy)), e.allowed());
+            }
+        }
         throw InputError(fmt::format("{}: {}", where, e.what()));
     }
     CaseSpec copy = s;

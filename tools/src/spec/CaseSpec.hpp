@@ -8,6 +8,7 @@
 #include "closures/Regularisation.hpp"
 #include "closures/ResponseTime.hpp"
 #include "closures/SettledContacts.hpp"
+#include "closures/Turbulence.hpp"
 
 #include <filesystem>
 #include <string>
@@ -57,7 +58,7 @@ struct CaseSpec {
     std::vector<double> bedProbes{0.02, 0.05, 0.075, 0.1, 0.15};
     struct Turbulence {
         std::string model = "laminar";  // laminar | LaunderSharma (Eqs. (5)-(6))
-        double tauC = 1e30;             // collision time scale of Eq. (7) [s]
+        closures::TurbulenceCoupling coupling;  // tau_c of Eq. (7), checked by closures::validate
         double k0 = 1e-8;               // initial k [m2/s2]
         double epsilon0 = 1e-8;         // initial epsilon [m2/s3]
     } turbulence;

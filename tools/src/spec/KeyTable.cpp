@@ -3,6 +3,7 @@
 #include "closures/Parameters.hpp"
 #include "closures/Regularisation.hpp"
 #include "closures/SettledContacts.hpp"
+#include "closures/Turbulence.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -155,8 +156,8 @@ const std::vector<NumericKey> kNumericKeys = {
          "granularProperties: active"},
         {"settled_contacts.c_settled", GC_FIELD(settledContacts.coeffs.cSettled), kClosures, R,
          "the loosest c at which grains at rest touch", "granularProperties: c_settled"},
-        {"turbulence.tau_c", GC_FIELD(turbulence.tauC), positive(), R, "collision time scale of Eq. (7) [s]",
-         "granularProperties: tauC"},
+        {"turbulence.tau_c", GC_FIELD(turbulence.coupling.tauC), kClosures, R, "collision time scale of Eq. (7) [s]",
+         "granularProperties: tau_c"},
         {"turbulence.k", GC_FIELD(turbulence.k0), positive(), R, "initial turbulent kinetic energy [m2/s2]",
          "0/k: internalField"},
         {"turbulence.epsilon", GC_FIELD(turbulence.epsilon0), positive(), R, "initial dissipation rate [m2/s3]",
@@ -200,6 +201,7 @@ void validateClosures(const CaseSpec& s) {
     closures::validate(s.model);
     closures::validate(s.regularisation, s.model);
     closures::validate(s.settledContacts.coeffs, s.model);
+    closures::validate(s.turbulence.coupling);
 }
 
 }  // namespace keys

@@ -27,7 +27,7 @@ Usage
         type    LaunderSharma;
         LaunderSharmaCoeffs
         {
-            tauC        1e30;   // [s], Eq. (7)
+            tau_c       1e30;   // [s], Eq. (7)
             kMin        1e-15;  // [m2/s2], lower bound
             epsilonMin  1e-15;  // [m2/s3]
         }

@@ -6,6 +6,8 @@
 #include "fvc.H"
 #include "calculatedFvPatchFields.H"
 #include "closures/SolidStress.hpp"
+#include "closures/Turbulence.hpp"  // before granularProperties.H: its validateIn names validate()
+#include "granularProperties.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -14,6 +16,24 @@ namespace Foam
     defineTypeNameAndDebug(fluidTurbulence, 0);
     defineRunTimeSelectionTable(fluidTurbulence, dictionary);
 }
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// tau_c of Eq. (7), with the closures' default and range (tauC in earlier
+// cases)
+gc::closures::TurbulenceCoupling readCoupling(const Foam::dictionary& coeffs)
+{
+    gc::closures::TurbulenceCoupling t;
+    t.tauC = coeffs.getOrDefaultCompat<Foam::scalar>("tau_c", {{"tauC", 1912}}, t.tauC);
+    Foam::granularProperties::validateIn(coeffs, t);
+    return t;
+}
+
+} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -37,15 +57,8 @@ Foam::fluidTurbulence::fluidTurbulence
     phif_(phif),
     material_(material),
     params_(params),
-    tauC_(coeffs_.lookupOrDefault<scalar>("tauC", 1e30))
-{
-    if (!(tauC_ > 0))
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "tauC = " << tauC_ << " is out of range: allowed > 0 [s]"
-            << exit(FatalIOError);
-    }
-}
+    tauC_(readCoupling(coeffs_).tauC)
+{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

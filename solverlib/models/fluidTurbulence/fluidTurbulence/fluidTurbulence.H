@@ -14,7 +14,7 @@ Description
     (no turbulence) and LaunderSharma (Eqs. (5)-(6)).
 
     tau_c, the collision time scale of Eq. (7), is not given by the paper;
-    the coefficient tauC (default 1e30 s: collisions never limit) sets it.
+    the coefficient tau_c (default 1e30 s: collisions never limit) sets it.
 
 Usage
     In constant/granularProperties (absent: laminar):
@@ -24,7 +24,7 @@ Usage
         type    LaunderSharma;      // laminar | LaunderSharma
         LaunderSharmaCoeffs
         {
-            tauC    1e30;           // [s], Eq. (7)
+            tau_c   1e30;           // [s], Eq. (7)
         }
     }
     \endverbatim
