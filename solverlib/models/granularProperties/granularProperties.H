@@ -67,7 +67,10 @@ void validateIn(const dictionary& dict, const Params&... params)
 {
     try
     {
-        gc::closures::validate(params...);
+        // Unqualified, so that argument-dependent lookup finds the
+        // validate() of every closures header, whatever the include order
+        using gc::closures::validate;
+        validate(params...);
     }
     catch (const gc::closures::ParameterError& e)
     {

@@ -11,12 +11,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <functional>
-#include <limits>
 #include <map>
-#include <optional>
 #include <sstream>
-#include <variant>
 
 namespace gc {
 
@@ -148,15 +144,9 @@ void validate(const CaseSpec& s, const std::string& where) {
     try {
         validateClosures(s);
     } catch (const closures::ParameterError& e) {
-        // Named as the spec names it: the closures' symbol is the key's last part
-        CaseSpec copy = s;
-        for (const auto& k : numericKeys()) {
-            const std::string name = k.name;
-            if (name.substr(name.find('.') + 1) == e.name()) {
-                require(false, where, name, valueOf(k.field(copy)), e.allowed());
-            }
-        }
-        throw InputError(fmt::format("{}: {}", where, e.what()));
+        // Named as the spec names it: the closures' symbol is the key's bare name
+        const std::string key = resolveKey(where, e.name());
+        require(false, where, key, specValue(s, key), e.allowed());
     }
     CaseSpec copy = s;
     for (const auto& k : numericKeys()) {

@@ -5,9 +5,9 @@
 #include "fluidTurbulence.H"
 #include "fvc.H"
 #include "calculatedFvPatchFields.H"
-#include "closures/SolidStress.hpp"
-#include "closures/Turbulence.hpp"  // before granularProperties.H: its validateIn names validate()
 #include "granularProperties.H"
+#include "closures/SolidStress.hpp"
+#include "closures/Turbulence.hpp"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
