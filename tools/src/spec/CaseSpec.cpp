@@ -33,7 +33,7 @@ const std::map<std::string, std::string> kRenamedKeys{
 
 void refuseRenamed(const std::string& where, const std::string& key) {
     for (const auto& [old, now] : kRenamedKeys) {
-        if (key == old || key == old.substr(old.find('.') + 1)) {
+        if (key == old || key == bareName(old)) {
             throw InputError(fmt::format("{}: key '{}' is now '{}'", where, key, now));
         }
     }
@@ -69,7 +69,7 @@ std::string resolveKey(const std::string& where, const std::string& key) {
     } else {
         std::vector<std::string> matches;
         for (const auto& k : keys) {
-            if (k.substr(k.find('.') + 1) == key) matches.push_back(k);
+            if (bareName(k) == key) matches.push_back(k);
         }
         if (matches.size() == 1) return matches.front();
     }
@@ -158,8 +158,6 @@ void validate(const CaseSpec& s, const std::string& where) {
         require(x > 0 && x < s.geometry.tankLength, where, "probes.bed", x, "inside (0, tank_length)");
     }
 }
-
-// The allowed values of a key the closures check, in their own words: the
 
 }  // namespace
 

@@ -190,6 +190,8 @@ const std::vector<std::string>& deposits() {
     return kinds;
 }
 
+std::string bareName(const std::string& key) { return key.substr(key.find('.') + 1); }
+
 std::vector<std::string> allKeys() {
     std::vector<std::string> names{kNameKey, kModelKey, kProbesKey, kTurbulenceKey, kDepositKey};
     for (const auto& k : numericKeys()) names.emplace_back(k.name);
@@ -210,10 +212,11 @@ namespace {
 
 using namespace keys;
 
+// The allowed values of a key the closures check, in their own words: the
 // message of closures::validate for a value no range admits (NaN, or an
 // infinity where NaN trips an earlier check first).
 std::string closuresAllowed(const NumericKey& k) {
-    const std::string symbol = std::string(k.name).substr(std::string(k.name).find('.') + 1);
+    const std::string symbol = bareName(k.name);
     for (const double probe : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
                                -std::numeric_limits<double>::infinity()}) {
         CaseSpec s;

@@ -44,6 +44,9 @@ const std::vector<std::string>& deposits();          // column, pile
 // Every key's name, "section.key".
 std::vector<std::string> allKeys();
 
+// "model.b" -> "b": the key as it may be given bare, and the closures' name of it.
+std::string bareName(const std::string& key);
+
 // The closures' checks of the material, model, regularisation and settled
 // contacts: throws closures::ParameterError.
 void validateClosures(const CaseSpec& s);
