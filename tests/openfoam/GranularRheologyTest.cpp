@@ -251,6 +251,30 @@ TEST(GranularRheology, FilmFrictionIsTheCoulombStressOfTheFilmsLoad) {
     EXPECT_EQ(horizontal, 6);
 }
 
+TEST(GranularRheology, FilmFrictionSwitchedOffLeavesEq17AsWrittenBelowCo) {
+    constexpr double kRows[] = {0.56, 0.3, 0.1};
+    Foam::fvMesh& mesh = bedMesh();
+    const cl::Material material;
+    Foam::granularRheology withFilms(mesh, dictionaryFrom(""), material, gravity(material));
+    Foam::granularRheology paper(mesh, dictionaryFrom("filmFriction { active no; }"), material,
+                                 gravity(material));
+    BedFields f = bedFields(mesh, kRows, Foam::Zero);
+    const Foam::volVectorField load(restingLoad(mesh, kRows, material));
+    withFilms.correct(f.c, f.Us, load);
+    paper.correct(f.c, f.Us, load);
+    const Foam::surfaceScalarField on(withFilms.filmFriction(f.c, f.Us));
+    const Foam::surfaceScalarField off(paper.filmFriction(f.c, f.Us));
+
+    ASSERT_GT(Foam::max(on).value(), 0) << "the films must carry friction when it is on";
+    EXPECT_EQ(Foam::max(off).value(), 0);
+    EXPECT_EQ(Foam::min(off).value(), 0);
+    // Everything else is the same closure
+    forAll(f.c, celli) {
+        EXPECT_EQ(paper.nus()[celli], withFilms.nus()[celli]) << "cell " << celli;
+        EXPECT_EQ(paper.pse()[celli], withFilms.pse()[celli]) << "cell " << celli;
+    }
+}
+
 TEST(GranularRheology, SettledGrainsGainContactPressureAsTheyCompactAndLoseItUnderShear) {
     Foam::fvMesh& mesh = bedMesh();
     const cl::Material material;

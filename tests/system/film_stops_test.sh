@@ -6,38 +6,51 @@
 # stress of its load (docs/numerics.md, "Partly filled cells"): it
 # decelerates at eta_1 g = 4.22 m/s^2 (28.9 mm/s left at 5 ms; measured
 # 28.6) and stops within 12 ms. Without the film's friction the bed's is
-# Eq. (16)'s only and the film slides on (49.6 mm/s at 10 ms).
+# Eq. (16)'s only and the film slides on (49.6 mm/s at 10 ms, with
+# film_friction.active = 0).
 # Usage: film_stops_test.sh <static-pile spec> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/../lib.sh"
+# A film case in $1 from the static-pile spec, further --set options after it
+film_case() {
+    local case_dir=$1
+    shift
+    generate_case "$spec" "$case_dir" --set pile_slope=0 --set tank_length=0.1 \
+        --set tank_height=0.04 --set column_width=0.098 --set column_height=0.002 \
+        --set "probes.bed=0.02 0.05" --set time.end=0.02 --set write_interval=0.005 "$@"
+
+    # 50 x 20 cells, x fastest: the film is row 0 over the layer's 49 columns
+    local nx=50 film_row=0 film_columns=49
+    local in_film='k >= row * nx && k < row * nx + columns'
+    awk -v nx=$nx -v row=$film_row -v columns=$film_columns '
+        /^internalField/ { inside = 1 }
+        inside && /^[(]/ { started = 1; k = 0; print; next }
+        inside && started && /^[)]/ { inside = 0 }
+        inside && started { if ('"$in_film"') $0 = "0.3"; k++ }
+        { print }' "$case_dir/0/c" > "$case_dir/0/c.film"
+    mv "$case_dir/0/c.film" "$case_dir/0/c"
+    awk -v nx=$nx -v rows=20 -v row=$film_row -v columns=$film_columns '
+        /^internalField/ {
+            print "internalField nonuniform List<vector>"; print nx * rows; print "("
+            for (k = 0; k < nx * rows; k++) print ('"$in_film"') ? "(0.05 0 0)" : "(0 0 0)"
+            print ");"; next
+        }
+        { print }' "$case_dir/0/Us" > "$case_dir/0/Us.film"
+    mv "$case_dir/0/Us.film" "$case_dir/0/Us"
+    mesh_case "$case_dir"
+    run_solver "$case_dir"
+}
+
+spec=$1
 case_dir=$2/film
-generate_case "$1" "$case_dir" --set pile_slope=0 --set tank_length=0.1 \
-    --set tank_height=0.04 --set column_width=0.098 --set column_height=0.002 \
-    --set "probes.bed=0.02 0.05" --set time.end=0.02 --set write_interval=0.005
-
-# 50 x 20 cells, x fastest: the film is row 0 over the layer's 49 columns
-nx=50 film_row=0 film_columns=49
-in_film='k >= row * nx && k < row * nx + columns'
-awk -v nx=$nx -v row=$film_row -v columns=$film_columns '
-    /^internalField/ { inside = 1 }
-    inside && /^[(]/ { started = 1; k = 0; print; next }
-    inside && started && /^[)]/ { inside = 0 }
-    inside && started { if ('"$in_film"') $0 = "0.3"; k++ }
-    { print }' "$case_dir/0/c" > "$case_dir/0/c.film"
-mv "$case_dir/0/c.film" "$case_dir/0/c"
-awk -v nx=$nx -v rows=20 -v row=$film_row -v columns=$film_columns '
-    /^internalField/ {
-        print "internalField nonuniform List<vector>"; print nx * rows; print "("
-        for (k = 0; k < nx * rows; k++) print ('"$in_film"') ? "(0.05 0 0)" : "(0 0 0)"
-        print ");"; next
-    }
-    { print }' "$case_dir/0/Us" > "$case_dir/0/Us.film"
-mv "$case_dir/0/Us.film" "$case_dir/0/Us"
-mesh_case "$case_dir"
-run_solver "$case_dir"
-
+film_case "$case_dir"
 # The friction acts on the sliding, across gravity: u_x
 check "film's largest u_x at 5 ms [m/s]" "$(max_grain_speed "$case_dir/0.005" 0.2 1)" near "0.0289:0.1"
 # Stopped: below 1 % of its start (6e-5 m/s measured; creep at nu_max)
 check "film's largest u_x at 20 ms [m/s]" "$(max_grain_speed "$case_dir/0.02" 0.2 1)" lt 5e-4
 check "relative solid mass change" "$(solid_mass_change "$case_dir")" lt 1e-9
+
+# The paper's model as written (film_friction.active = 0): no friction below
+# c_o, and the film slides on
+film_case "$2/film-frictionless" --set film_friction.active=0
+check "frictionless film's largest u_x at 10 ms [m/s]" "$(max_grain_speed "$2/film-frictionless/0.01" 0.2 1)" gt 0.045

@@ -43,6 +43,13 @@ Foam::scalar secantStiffness
     return Foam::mag(dc) > 1e-9 ? (cN*pseN - cO*pseO)/dc : tangent;
 }
 
+//- filmFriction { active yes|no; } in dict; on when absent
+bool filmFrictionSwitch(const Foam::dictionary& dict)
+{
+    return !dict.found("filmFriction")
+        || dict.subDict("filmFriction").get<bool>("active");
+}
+
 } // End anonymous namespace
 
 
@@ -64,10 +71,12 @@ Foam::granularRheology::granularRheology
     psr_(cellField(mesh, "psr", dimPressure, IOobject::AUTO_WRITE)),
     cPsePrime_(cellField(mesh, "cPsePrime", dimPressure)),
     nus_(cellField(mesh, "nus", dimViscosity, IOobject::AUTO_WRITE)),
-    film_(mesh, g)
+    film_(mesh, g),
+    filmFrictionActive_(filmFrictionSwitch(dict))
 {
     Info<< "Solid rheology: D_small " << regularisation_.DSmall << ", nu_max "
-        << regularisation_.nuMax << ", c_gap " << regularisation_.cGap << endl;
+        << regularisation_.nuMax << ", c_gap " << regularisation_.cGap
+        << ", film friction " << (filmFrictionActive_ ? "on" : "off") << endl;
 }
 
 
@@ -103,7 +112,10 @@ void Foam::granularRheology::correct
     psr_.correctBoundaryConditions();
     cPsePrime_.correctBoundaryConditions();
     nus_.correctBoundaryConditions();
-    film_.correct(c, grainLoad, params_.c0);
+    if (filmFrictionActive_)
+    {
+        film_.correct(c, grainLoad, params_.c0);
+    }
     correctWallViscosity(c, Us);
 }
 

@@ -25,7 +25,9 @@ Description
     the bed, Eq. (17) evaluated with that load as c p_s and the face's
     shear rate: the Coulomb stress eta(I) L. The solver applies it where
     it exceeds the interpolated viscosity, and to the motion across
-    gravity only (docs/numerics.md, "Partly filled cells").
+    gravity only (docs/numerics.md, "Partly filled cells"). It is not the
+    paper's model: "filmFriction { active no; }" leaves Eqs. (13)-(17) as
+    written, with no friction below c_o.
 
     With the settled-contacts option on, Eq. (13) is evaluated from the
     onset c* at which each cell's grains came to rest (settledContacts).
@@ -41,6 +43,7 @@ Usage
     nu_max  10;     // [m2/s]
     c_gap   1e-3;   // Eq. (16) is evaluated at min(c, c_c - c_gap)
     settledContacts { active no; c_settled 0.5; }   // optional
+    filmFriction { active yes; }                    // optional, on by default
     \endverbatim
     (granularProperties::readRegularisation: defaults and ranges.)
 
@@ -92,6 +95,9 @@ class granularRheology
 
         //- Loads of the grains resting in cells below c_o
         grainFilm film_;
+
+        //- Whether those loads carry the Coulomb friction of Eq. (17)
+        const bool filmFrictionActive_;
 
 
     // Private Member Functions

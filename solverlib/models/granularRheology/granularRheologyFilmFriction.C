@@ -104,6 +104,10 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::filmFriction
             dimensionedScalar("filmFriction", dimDynamicViscosity, 0)
         )
     );
+    if (!filmFrictionActive_)
+    {
+        return tfriction;
+    }
     surfaceScalarField& friction = tfriction.ref();
 
     const labelUList& owner = mesh.owner();

@@ -210,12 +210,14 @@ std::string granularProperties(const CaseSpec& s) {
         "fluidTurbulence\n{{\n    type    {};\n    {}Coeffs {{ tau_c {:.10g}; }}\n}}\n\n"
         "D_small     {:.10g};\nnu_max      {:.10g};\nc_gap       {:.10g};\nc_residual  {:.10g};\n"
         "packing_compression       {:.10g};\npacking_compression_cells {};\n\n"
-        "settledContacts\n{{\n    active      {};\n    c_settled   {:.10g};\n}}\n",
+        "settledContacts\n{{\n    active      {};\n    c_settled   {:.10g};\n}}\n\n"
+        "filmFriction\n{{\n    active      {};\n}}\n",
         s.material.rhoF, s.material.nuF, s.material.rhoS, s.material.d, m.a, m.b, m.I0, m.eta1,
         m.eta2, m.c0, m.cc, m.crcp, m.K, m.chi, m.Ce3, m.sigmaC, type, type, m.tauP.n, m.tauP.aE,
         m.tauP.bE, m.tauP.cm, s.turbulence.model, s.turbulence.model, s.turbulence.coupling.tauC,
         r.DSmall, r.nuMax, r.cGap, r.cResidual, r.packingCompression, r.packingCompressionCells,
-        s.settledContacts.active == 1 ? "yes" : "no", s.settledContacts.coeffs.cSettled);
+        s.settledContacts.active == 1 ? "yes" : "no", s.settledContacts.coeffs.cSettled,
+        s.filmFriction.active == 1 ? "yes" : "no");
 }
 
 // Launder-Sharma: k = epsilon tilde = 0 on no-slip walls (small values, as

@@ -55,6 +55,11 @@ struct CaseSpec {
         int active = 0;
         closures::SettledContactParameters coeffs;  // c_settled, checked by closures::validate
     } settledContacts;
+    // The Coulomb friction of grains resting in cells below c_o (docs/numerics.md,
+    // "Partly filled cells"), on by default.
+    struct FilmFriction {
+        int active = 1;
+    } filmFriction;
     std::vector<double> bedProbes{0.02, 0.05, 0.075, 0.1, 0.15};
     struct Turbulence {
         std::string model = "laminar";  // laminar | LaunderSharma (Eqs. (5)-(6))

@@ -156,6 +156,10 @@ const std::vector<NumericKey> kNumericKeys = {
          "granularProperties: active"},
         {"settled_contacts.c_settled", GC_FIELD(settledContacts.coeffs.cSettled), kClosures, R,
          "the loosest c at which grains at rest touch", "granularProperties: c_settled"},
+        {"film_friction.active", GC_FIELD(filmFriction.active), {}, Kind::Switch,
+         "1: grains resting in cells below c_o carry the Coulomb friction of their load (Eq. (17) at a free "
+         "surface); 0: none below c_o, Eqs. (13)-(17) on the cell averages as written",
+         "granularProperties: active"},
         {"turbulence.tau_c", GC_FIELD(turbulence.coupling.tauC), kClosures, R, "collision time scale of Eq. (7) [s]",
          "granularProperties: tau_c"},
         {"turbulence.k", GC_FIELD(turbulence.k0), positive(), R, "initial turbulent kinetic energy [m2/s2]",
@@ -277,7 +281,8 @@ std::vector<SpecKey> otherKeys() {
 std::size_t sectionRank(const std::string& key) {
     static const std::vector<std::string> order{"case",  "material", "model",          "tau_p",
                                                 "geometry", "mesh", "time", "regularisation",
-                                                "settled_contacts", "probes", "turbulence"};
+                                                "settled_contacts", "film_friction", "probes",
+                                                "turbulence"};
     const auto section = key.substr(0, key.find('.'));
     return static_cast<std::size_t>(std::find(order.begin(), order.end(), section) - order.begin());
 }
