@@ -9,7 +9,8 @@ foreach(mesh column bed)
 endforeach()
 
 add_executable(openfoam_tests ParticleResponseTimeTest.cpp GranularPropertiesTest.cpp
-    GranularRheologyTest.cpp ComponentSolveTest.cpp PackingCompressionTest.cpp OpenFOAMTestMain.cpp)
+    GranularRheologyTest.cpp ComponentSolveTest.cpp FluxMemoryTest.cpp PackingCompressionTest.cpp
+    OpenFOAMTestMain.cpp)
 target_link_libraries(openfoam_tests PRIVATE granularCollapseModels granularCollapseNumerics GTest::gtest)
 target_compile_definitions(openfoam_tests PRIVATE GC_TEST_CASES="${GC_TEST_CASES}")
 # libOpenFOAM reads etc/controlDict while it loads, before main(): the test

@@ -165,6 +165,10 @@ autoPtr<fluidTurbulence> turbulence
 // mesh part computed once)
 const faceReconstruction reconstruct(mesh);
 
+// The share of the old face fluxes a step keeps in the momentum's time
+// derivative (fluxMemory.H): PIMPLE's fluxMemory, relative or courant
+const fluxMemory faceFluxMemory(mesh, pimple.dict());
+
 label pRefCell = 0;
 scalar pRefValue = 0.0;
 setRefCell(p_rgh, pimple.dict(), pRefCell, pRefValue);

@@ -47,6 +47,7 @@ Usage
 #include "faceReconstruction.H"
 #include "timeStepLanding.H"
 #include "componentSolve.H"
+#include "fluxMemory.H"
 #include "packingCompression.H"
 
 #include <cmath>

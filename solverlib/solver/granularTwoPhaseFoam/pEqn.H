@@ -9,7 +9,7 @@
     // old face flux, not the interpolated old cell velocity, in the time
     // derivative: without it the pressure absorbs their difference divided
     // by the time step, and spikes (kPa at 2 mm) on the short steps that land
-    // on write times.
+    // on write times. How much of it a step keeps: fluxMemory.H.
     const surfaceScalarField Rs
     (
         "Rs",
@@ -18,14 +18,14 @@
             AsfFilms*fvc::flux(constrainHbyA(UsEqn.H()/As, Us, p_rgh)),
             AsfBare*fvc::flux(constrainHbyA(UsEqnBare.H()/AsBare, Us, p_rgh))
         )
-      + fvc::interpolate(cEff*rhoS)*fvc::ddtCorr(Us, phis)
+      + fvc::interpolate(cEff*rhoS)*faceFluxMemory.ddtCorr(Us, phis)
       + solidBodyForces
     );
     const surfaceScalarField Rf
     (
         "Rf",
         Aff*fvc::flux(constrainHbyA(UfEqn.H()/Af, Uf, p_rgh))
-      + fvc::interpolate(alphaF*rhoF)*fvc::ddtCorr(Uf, phif)
+      + fvc::interpolate(alphaF*rhoF)*faceFluxMemory.ddtCorr(Uf, phif)
       + fluidBodyForces
     );
 

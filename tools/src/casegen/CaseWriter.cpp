@@ -179,6 +179,7 @@ std::string fvSchemes(const CaseSpec& s) {
 // velocity solves of the outer iterations before the last stop at 1 % of
 // their initial residual: they were half of a step's time, solved to 1e-9
 // in an iteration whose result the next one replaces (docs/performance.md).
+// fluxMemory: the share of the old face flux a step keeps (fluxMemory.H).
 std::string fvSolution(const CaseSpec& s) {
     const char* predictor = s.time.mixturePredictor == 1 ? "yes" : "no";
     return foamHeader(s, "dictionary", "fvSolution") + fmt::format(
@@ -191,9 +192,9 @@ std::string fvSolution(const CaseSpec& s) {
         "    \"(k|epsilon)(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
         "}}\n\nPIMPLE\n{{\n    nOuterCorrectors    {};\n    nCorrectors         1;\n"
         "    nNonOrthogonalCorrectors 0;\n    momentumPredictor   {};\n"
-        "    consistent          {};\n"
+        "    consistent          {};\n    fluxMemory          {};\n"
         "    p_rghRefPoint       {};\n    p_rghRefValue       0;\n}}\n",
-        s.time.outerCorrectors, predictor, predictor,
+        s.time.outerCorrectors, predictor, predictor, s.time.fluxMemory == 1 ? "courant" : "relative",
         pressureReferencePoint(s));
 }
 

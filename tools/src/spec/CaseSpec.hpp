@@ -47,6 +47,7 @@ struct CaseSpec {
         double minDeltaT = 1e-8;
         int outerCorrectors = 3;
         int mixturePredictor = 1;  // 1: mixture predictor + SIMPLEC, 0: neither
+        int fluxMemory = 0;        // the old face flux's share: 0 relative (v1912's), 1 courant
     } time;
     closures::Regularisation regularisation;  // defaults and ranges shared with the solver
     // Contacts of grains that come to rest below c_o (docs/physics.md,

@@ -138,6 +138,10 @@ const std::vector<NumericKey> kNumericKeys = {
          "PIMPLE outer iterations of a step", "fvSolution: nOuterCorrectors"},
         {"time.mixture_predictor", GC_FIELD(time.mixturePredictor), {}, Kind::Switch,
          "1: the mixture momentum predictor with SIMPLEC; 0: neither", "fvSolution: momentumPredictor"},
+        {"time.flux_memory", GC_FIELD(time.fluxMemory), {}, Kind::Switch,
+         "share of the old face flux a step keeps: 0, 1 - |phi0 - S.u0|/|phi0| (v1912's); 1, 1 - |phi0 - "
+         "S.u0| dt/(dx |S|), whose loss vanishes with the step",
+         "fvSolution: fluxMemory"},
         {"regularisation.D_small", GC_FIELD(regularisation.DSmall), kClosures, R,
          "shear-rate floor of Eqs. (14)-(17) [1/s]", "granularProperties: D_small"},
         {"regularisation.nu_max", GC_FIELD(regularisation.nuMax), kClosures, R,
