@@ -22,6 +22,7 @@ add_solver_spec_test(denseDilatancySmoke dense_smoke_test.sh case3-dense.ini)
 add_solver_spec_test(bedAtRest bed_at_rest_test.sh static-pile.ini)
 add_solver_spec_test(pileAtRest pile_at_rest_test.sh static-pile.ini)
 add_solver_spec_test(filmStops film_stops_test.sh static-pile.ini)
+add_solver_spec_test(filmFallConvergesInTheStep film_step_test.sh static-pile.ini)
 add_test(NAME system.regression.looseRunout
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression_test.sh
         ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini ${GC_REFERENCE_DATA_DIR} ${GC_TEST_CASES})
