@@ -53,11 +53,9 @@ Foam::fluxMemory::fluxMemory(const fvMesh& mesh, const dictionary& dict)
 
 Foam::tmp<Foam::surfaceScalarField> Foam::fluxMemory::courantShare
 (
-    const volVectorField& U,
-    const surfaceScalarField& phi
+    const surfaceScalarField& phiCorr
 ) const
 {
-    const surfaceScalarField phiCorr(phi.oldTime() - fvc::flux(U.oldTime()));
     tmp<surfaceScalarField> tshare
     (
         1 - min(mag(phiCorr)*mesh_.time().deltaT()*mesh_.deltaCoeffs()/mesh_.magSf(), scalar(1))
@@ -77,8 +75,9 @@ Foam::tmp<Foam::surfaceScalarField> Foam::fluxMemory::ddtCorr
     {
         return fvc::ddtCorr(U, phi);
     }
+    const surfaceScalarField phiCorr(phi.oldTime() - fvc::flux(U.oldTime()));
     const dimensionedScalar rDeltaT(1/mesh_.time().deltaT());
-    return courantShare(U, phi)*rDeltaT*(phi.oldTime() - fvc::flux(U.oldTime()));
+    return courantShare(phiCorr)*rDeltaT*phiCorr;
 }
 
 

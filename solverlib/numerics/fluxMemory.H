@@ -83,11 +83,10 @@ public:
             return coupling_;
         }
 
-        //- The share k of each face (courant), for the old fields of U, phi
+        //- The share k of each face (courant) for phiCorr = phi0 - S_f . u0_f
         tmp<surfaceScalarField> courantShare
         (
-            const volVectorField& U,
-            const surfaceScalarField& phi
+            const surfaceScalarField& phiCorr
         ) const;
 
         //- k rDeltaT (phi0 - S_f . u0_f) [m3/s2]

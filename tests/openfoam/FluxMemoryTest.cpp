@@ -64,7 +64,7 @@ TEST(FluxMemory, CourantShareKeepsTheOldFluxAsTheStepShrinks) {
     int reduced = 0;
     for (const Foam::scalar dt : {1.0, 1e-2, 1e-4}) {
         runTime.setDeltaT(dt, false);
-        const Foam::surfaceScalarField share(memory.courantShare(f.U, f.phi));
+        const Foam::surfaceScalarField share(memory.courantShare(phiCorr));
         const Foam::surfaceScalarField corr(memory.ddtCorr(f.U, f.phi));
         forAll(share, facei) {
             const double courant =

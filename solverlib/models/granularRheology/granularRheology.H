@@ -25,9 +25,9 @@ Description
     the bed, Eq. (17) evaluated with that load as c p_s and the face's
     shear rate: the Coulomb stress eta(I) L. The solver applies it where
     it exceeds the interpolated viscosity, and to the motion across
-    gravity only (docs/numerics.md, "Partly filled cells"). It is not the
-    paper's model: "filmFriction { active no; }" leaves Eqs. (13)-(17) as
-    written, with no friction below c_o.
+    gravity only (docs/numerics.md, "Partly filled cells"). With
+    "filmFriction { active no; }" Eqs. (13)-(17) are evaluated on the cell
+    averages as written, with no friction below c_o.
 
     With the settled-contacts option on, Eq. (13) is evaluated from the
     onset c* at which each cell's grains came to rest (settledContacts).

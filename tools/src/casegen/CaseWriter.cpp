@@ -102,6 +102,9 @@ namespace {
 
 const char* kSpecRecord = "case-spec.ini";
 
+// A spec switch (0 or 1) as an OpenFOAM dictionary's yes or no
+const char* foamSwitch(int value) { return value == 1 ? "yes" : "no"; }
+
 // This build's library by absolute path (dlopen of a bare name searches only
 // LD_LIBRARY_PATH); the bare name when built without OpenFOAM.
 std::string functionObjectsLibrary() {
@@ -181,7 +184,7 @@ std::string fvSchemes(const CaseSpec& s) {
 // in an iteration whose result the next one replaces (docs/performance.md).
 // fluxMemory: the share of the old face flux a step keeps (fluxMemory.H).
 std::string fvSolution(const CaseSpec& s) {
-    const char* predictor = s.time.mixturePredictor == 1 ? "yes" : "no";
+    const char* predictor = foamSwitch(s.time.mixturePredictor);
     return foamHeader(s, "dictionary", "fvSolution") + fmt::format(
         "solvers\n{{\n"
         "    \"c(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
@@ -217,8 +220,8 @@ std::string granularProperties(const CaseSpec& s) {
         m.eta2, m.c0, m.cc, m.crcp, m.K, m.chi, m.Ce3, m.sigmaC, type, type, m.tauP.n, m.tauP.aE,
         m.tauP.bE, m.tauP.cm, s.turbulence.model, s.turbulence.model, s.turbulence.coupling.tauC,
         r.DSmall, r.nuMax, r.cGap, r.cResidual, r.packingCompression, r.packingCompressionCells,
-        s.settledContacts.active == 1 ? "yes" : "no", s.settledContacts.coeffs.cSettled,
-        s.filmFriction.active == 1 ? "yes" : "no");
+        foamSwitch(s.settledContacts.active), s.settledContacts.coeffs.cSettled,
+        foamSwitch(s.filmFriction.active));
 }
 
 // Launder-Sharma: k = epsilon tilde = 0 on no-slip walls (small values, as
