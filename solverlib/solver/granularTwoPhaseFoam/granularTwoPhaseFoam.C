@@ -29,14 +29,16 @@ Usage
     granularTwoPhaseFoam [-parallel]
     with constant/granularProperties (see granularProperties.H,
     particleResponseTime.H, granularRheology.H, fluidTurbulence.H) and, in controlDict,
-    maxCo, maxCoDense (c > c_o), maxDeltaT, minDeltaT. The steps of the
+    maxCo, maxCoDense (c > c_o), maxDeltaT, minDeltaT, and in fvSolution's
+    PIMPLE the outer correctors of a step and of a quiet one
+    (packingPimpleControl.H). The steps of the
     loop are timed with "profiling { active true; }" in controlDict
     (written to <time>/uniform/profiling; docs/performance.md).
 
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
-#include "pimpleControl.H"
+#include "packingPimpleControl.H"
 #include "constrainHbyA.H"
 #include "zeroGradientFvPatchFields.H"
 #include "upwind.H"
@@ -67,7 +69,7 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
 
-    pimpleControl pimple(mesh);
+    packingPimpleControl pimple(mesh);
 
     #include "createFields.H"
     #include "createPhaseTimeControls.H"
@@ -86,6 +88,7 @@ int main(int argc, char *argv[])
         #include "phaseCourantNo.H"
         #include "denseConcentrationChange.H"
         #include "setPhaseDeltaT.H"
+        pimple.setDenseChange(denseDeltaC);
 
         ++runTime;
         Info<< "Time = " << runTime.timeName() << nl << endl;

@@ -46,8 +46,16 @@ std::vector<int> parseRanks(const std::string& list) {
     return ranks;
 }
 
+// The user's --set overrides, then the bench's own keys (which they do not
+// override: --cell-size and the times are the bench's options)
+std::vector<std::string> withOverrides(std::vector<std::string> overrides, const std::vector<std::string>& own) {
+    overrides.insert(overrides.end(), own.begin(), own.end());
+    return overrides;
+}
+
 // --to-solution: Case 2 and Case 3 to their long times on one grid.
-int timeToSolution(const po::variables_map& vm, const std::string& out, Context& ctx) {
+int timeToSolution(const po::variables_map& vm, const std::vector<std::string>& overrides, const std::string& out,
+                   Context& ctx) {
     const auto ranks = parseRanks(vm.count("ranks") && !vm["ranks"].defaulted() ? vm["ranks"].as<std::string>() : "2");
     if (ranks.size() != 1) throw InputError("--to-solution: --ranks takes one rank count, e.g. 2");
     const double cellSize = vm["cell-size"].defaulted() ? 0.001 : vm["cell-size"].as<double>();
@@ -57,8 +65,8 @@ int timeToSolution(const po::variables_map& vm, const std::string& out, Context&
     SolutionPlan plan;
     for (const auto& [file, t] : {std::pair{"case2-loose.ini", looseTime}, std::pair{"case3-dense.ini", denseTime}}) {
         CaseSpec spec = readCaseSpec(fs::path(GC_CASES_DEFAULT) / file,
-                                     {fmt::format("mesh.cell_size={:.17g}", cellSize),
-                                      fmt::format("time.end={:.17g}", t)});
+                                     withOverrides(overrides, {fmt::format("mesh.cell_size={:.17g}", cellSize),
+                                                               fmt::format("time.end={:.17g}", t)}));
         plan.runs.push_back({spec.name, spec});
     }
     plan.ranks = ranks.front();
@@ -83,9 +91,10 @@ int timeToSolution(const po::variables_map& vm, const std::string& out, Context&
 
 int bench(const Args& args, Context& ctx) {
     const std::string usage =
-        "collapse bench [--spec FILE] [--cell-size M] [--time S] [--ranks 1,2] [--out DIR]\n"
+        "collapse bench [--spec FILE] [--cell-size M] [--time S] [--ranks 1,2] [--out DIR] [--set key=value]...\n"
         "       collapse bench --to-solution [--cell-size M] [--ranks R] [--side-by-side] "
-        "[--loose-time S] [--dense-time S] [--out DIR]";
+        "[--loose-time S] [--dense-time S] [--out DIR] [--set key=value]...";
+    std::vector<std::string> overrides;
     std::string spec = std::string(GC_CASES_DEFAULT) + "/case2-loose.ini", out = "bench", ranks = "1,2";
     double cellSize = 0.002, time = 0.2, looseTime = 4, denseTime = 12;
     po::options_description desc("options");
@@ -100,16 +109,18 @@ int bench(const Args& args, Context& ctx) {
         ("to-solution", "instead: this solver's time to solution of Case 2 and Case 3 (run on purpose)")
         ("loose-time", po::value(&looseTime)->default_value(looseTime, "4"), "--to-solution: Case 2's end [s]")
         ("dense-time", po::value(&denseTime)->default_value(denseTime, "12"), "--to-solution: Case 3's end [s]")
-        ("side-by-side", "--to-solution: both cases at once, each on --ranks ranks");
+        ("side-by-side", "--to-solution: both cases at once, each on --ranks ranks")
+        ("set", po::value(&overrides)->composing(),
+         "override a spec value of every case run: key=value (repeatable; not the grid or the end time)");
     const auto vm = parseOptions(desc, args, usage, ctx);
     if (!vm) return 0;
-    if (vm->count("to-solution")) return timeToSolution(*vm, out, ctx);
+    if (vm->count("to-solution")) return timeToSolution(*vm, overrides, out, ctx);
     requireInRange(time > 0, "--time", time, "> 0");
 
     BenchPlan plan;
-    plan.spec = readCaseSpec(spec, {fmt::format("mesh.cell_size={:.17g}", cellSize),
-                                    fmt::format("time.end={:.17g}", time),
-                                    fmt::format("time.write_interval={:.17g}", time)});
+    plan.spec = readCaseSpec(spec, withOverrides(overrides, {fmt::format("mesh.cell_size={:.17g}", cellSize),
+                                                             fmt::format("time.end={:.17g}", time),
+                                                             fmt::format("time.write_interval={:.17g}", time)}));
     plan.ranks = parseRanks(ranks);
     plan.workDir = out;
     plan.solver = RunOptions::defaultSolver();

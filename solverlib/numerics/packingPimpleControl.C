@@ -1,0 +1,76 @@
+#include "packingPimpleControl.H"
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::packingPimpleControl::readQuietControls()
+{
+    const dictionary pimpleDict(dict());
+    if (!pimpleDict.found("nQuietOuterCorrectors"))
+    {
+        nQuietCorr_ = pimpleDict.getOrDefault<label>("nOuterCorrectors", 1);
+        quietDeltaC_ = 0;
+        return;
+    }
+    nQuietCorr_ = pimpleDict.get<label>("nQuietOuterCorrectors");
+    if (nQuietCorr_ < 1)
+    {
+        FatalIOErrorInFunction(pimpleDict)
+            << "nQuietOuterCorrectors " << nQuietCorr_ << ": allowed 1 or more"
+            << exit(FatalIOError);
+    }
+    quietDeltaC_ = pimpleDict.get<scalar>("quietDeltaC");
+    if (quietDeltaC_ <= 0 || quietDeltaC_ >= 1)
+    {
+        FatalIOErrorInFunction(pimpleDict)
+            << "quietDeltaC " << quietDeltaC_ << ": allowed 0 < quietDeltaC < 1"
+            << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+bool Foam::packingPimpleControl::read()
+{
+    pimpleControl::read();
+    readQuietControls();
+    if (quiet_)
+    {
+        nCorrPIMPLE_ = nQuietCorr_;
+    }
+    return true;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::packingPimpleControl::packingPimpleControl(fvMesh& mesh)
+:
+    pimpleControl(mesh, "PIMPLE"),
+    nQuietCorr_(nCorrPIMPLE_),
+    quietDeltaC_(0),
+    startTimeIndex_(mesh.time().timeIndex()),
+    quiet_(false)
+{
+    readQuietControls();
+    if (quietDeltaC_ > 0)
+    {
+        Info<< "PIMPLE: " << nQuietCorr_ << " outer correctors in a step after"
+            << " one in which the dense packing changed by less than "
+            << quietDeltaC_ << nl << endl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::packingPimpleControl::setDenseChange(const scalar denseDeltaC)
+{
+    quiet_ =
+        quietDeltaC_ > 0
+     && mesh_.time().timeIndex() > startTimeIndex_
+     && denseDeltaC < quietDeltaC_;
+}
+
+
+// ************************************************************************* //
