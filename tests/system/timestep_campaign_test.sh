@@ -16,11 +16,13 @@ for f in timestep-loose.md timestep-loose.html timestep-loose.png timestep-loose
     [ -s "$out/$f" ] || { echo "missing $f"; exit 1; }
 done
 # The 2 ms level: its limits are half of the spec's (cap 1e-3 s, max_co 0.1,
-# max_delta_c 5e-4) times 4
+# max_delta_c 5e-4, quiet_delta_c 5e-5) times 4
 control=$out/runs/max_delta_t_0.002/system/controlDict
 for entry in "maxDeltaT 0.002" "maxCo 0.2" "maxCoDense 0.2" "maxDeltaC 0.001"; do
     grep -Eq "^${entry% *} +${entry#* };" "$control" || { echo "no '$entry;' in $control"; grep -E '^max' "$control"; exit 1; }
 done
+grep -Eq "^ +quietDeltaC +0.0001;" "$out/runs/max_delta_t_0.002/system/fvSolution" \
+    || { echo "quietDeltaC not scaled with the step"; grep quiet "$out/runs/max_delta_t_0.002/system/fvSolution"; exit 1; }
 # its row against the run's diagnostics at 0.2 s (L of c = 0.5, in cm) and
 # the steps in its log
 run=$out/runs/max_delta_t_0.002

@@ -21,7 +21,9 @@ namespace {
 
 // The spec with every step limit scaled by the same factor as the cap, so
 // that the step itself is refined wherever the Courant number, the dense
-// Courant number or the change of c in packed cells set it.
+// Courant number or the change of c in packed cells set it; the change of
+// c that makes a step quiet (fewer outer iterations) scales with them, so
+// that the same states of the flow are quiet at every level.
 CaseSpec withStep(const fs::path& specFile, const std::vector<std::string>& overrides, double step,
                   double reportTime) {
     auto o = overrides;
@@ -32,6 +34,7 @@ CaseSpec withStep(const fs::path& specFile, const std::vector<std::string>& over
     o.push_back(fmt::format("time.max_co={:.17g}", r * base.time.maxCo));
     o.push_back(fmt::format("time.max_co_dense={:.17g}", r * base.time.maxCoDense));
     o.push_back(fmt::format("time.max_delta_c={:.17g}", r * base.time.maxDeltaC));
+    o.push_back(fmt::format("time.quiet_delta_c={:.17g}", r * base.time.quietDeltaC));
     return readCaseSpec(specFile, o);
 }
 
@@ -78,9 +81,10 @@ int timestepCampaign(const Args& args, Context& ctx) {
         fmt::format("# Time-step convergence, {} packing ({}), {:g} mm cells, t = {:g} s", packing,
                     packed.spec, 1000 * spec.cellSize, reportTime),
         fmt::format("Each level's largest step is the time step above; its Courant limits and its "
-                    "limit on the change of c in packed cells are scaled with it (at the smallest: "
-                    "max_co {:g}, max_co_dense {:g}, max_delta_c {:g}).\n",
-                    spec.time.maxCo, spec.time.maxCoDense, spec.time.maxDeltaC) +
+                    "limit on the change of c in packed cells are scaled with it, and so is the change "
+                    "of c below which a step is quiet (at the smallest: max_co {:g}, max_co_dense {:g}, "
+                    "max_delta_c {:g}, quiet_delta_c {:g}).\n",
+                    spec.time.maxCo, spec.time.maxCoDense, spec.time.maxDeltaC, spec.time.quietDeltaC) +
             paperLine(common.referenceData, packing, reportTime),
         ctx);
 }
