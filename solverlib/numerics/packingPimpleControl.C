@@ -4,10 +4,11 @@
 
 void Foam::packingPimpleControl::readQuietControls()
 {
+    // After pimpleControl::read(): nCorrPIMPLE_ is the dictionary's count
     const dictionary pimpleDict(dict());
     if (!pimpleDict.found("nQuietOuterCorrectors"))
     {
-        nQuietCorr_ = pimpleDict.getOrDefault<label>("nOuterCorrectors", 1);
+        nQuietCorr_ = nCorrPIMPLE_;
         quietDeltaC_ = 0;
         return;
     }
