@@ -41,7 +41,7 @@ for mode in sequential side-by-side; do
         L=$(tail -1 "$run/postProcessing/collapse/0/collapseDiagnostics.dat" | awk '{ printf "%.2f", 100 * $3 }')
         check "$name L at the end ($mode)" "$(echo "$row" | awk '{ print $10 }')" near "$L:0.005"
         quiet=$(awk '$1 == "nQuietOuterCorrectors" { print $2 + 0 }' "$run/system/fvSolution")
-        check "$name quiet outer correctors ($mode)" "$quiet" near "$([ "$mode" = side-by-side ] && echo 1 || echo 3):0"
+        check "$name quiet outer correctors ($mode)" "${quiet:-0}" near "$([ "$mode" = side-by-side ] && echo 1 || echo 0):0"
     done
 done
 grep -q "(the runs side by side, at the same time)" "$work/to-solution-side-by-side/to-solution.txt" \

@@ -21,8 +21,8 @@ control=$out/runs/max_delta_t_0.002/system/controlDict
 for entry in "maxDeltaT 0.002" "maxCo 0.2" "maxCoDense 0.2" "maxDeltaC 0.001"; do
     grep -Eq "^${entry% *} +${entry#* };" "$control" || { echo "no '$entry;' in $control"; grep -E '^max' "$control"; exit 1; }
 done
-grep -Eq "^ +quietDeltaC +0.0001;" "$out/runs/max_delta_t_0.002/system/fvSolution" \
-    || { echo "quietDeltaC not scaled with the step"; grep quiet "$out/runs/max_delta_t_0.002/system/fvSolution"; exit 1; }
+grep -Eq "^time.quiet_delta_c = 0.0001$" "$out/runs/max_delta_t_0.002/case-spec.ini" \
+    || { echo "quiet_delta_c not scaled with the step"; grep quiet "$out/runs/max_delta_t_0.002/case-spec.ini"; exit 1; }
 # its row against the run's diagnostics at 0.2 s (L of c = 0.5, in cm) and
 # the steps in its log
 run=$out/runs/max_delta_t_0.002

@@ -118,6 +118,9 @@ TEST(CaseSpec, OutOfRangeValuesNameKeyAndRange) {
     EXPECT_NE(errorOf(kCases / "static-pile.ini", {"pile_slope=-0.1"})
                   .find("geometry.pile_slope = -0.1 is out of range: allowed >= 0"),
               std::string::npos);
+    EXPECT_NE(errorOf(loose, {"quiet_outer_correctors=1.5"})
+                  .find("time.quiet_outer_correctors = 1.5 is out of range: allowed 0 (off) or a whole number >= 1"),
+              std::string::npos);
     EXPECT_NE(errorOf(loose, {"max_delta_c=0"})
                   .find("time.max_delta_c = 0 is out of range: allowed 0 < max_delta_c <= 1"),
               std::string::npos);
@@ -187,6 +190,17 @@ TEST(CaseWriter, MixturePredictorSwitchesPredictorAndSimplecTogether) {
     const auto off = gc::caseFiles(gc::readCaseSpec(kCases / "case2-loose.ini", {"mixture_predictor=0"}));
     EXPECT_NE(off.at("system/fvSolution").find("momentumPredictor   no;"), std::string::npos);
     EXPECT_NE(off.at("system/fvSolution").find("consistent          no;"), std::string::npos);
+}
+
+TEST(CaseWriter, QuietOuterCorrectorsAreWrittenOnlyWhenOn) {
+    const auto off = gc::caseFiles(gc::readCaseSpec(kCases / "case3-dense.ini", {"outer_correctors=9"}));
+    EXPECT_NE(off.at("system/fvSolution").find("nOuterCorrectors    9;"), std::string::npos);
+    EXPECT_EQ(off.at("system/fvSolution").find("Quiet"), std::string::npos)
+        << "with quiet_outer_correctors 0 every step takes outer_correctors";
+    const auto on = gc::caseFiles(
+        gc::readCaseSpec(kCases / "case3-dense.ini", {"quiet_outer_correctors=1", "quiet_delta_c=2e-5"}));
+    EXPECT_NE(on.at("system/fvSolution").find("nQuietOuterCorrectors 1;\n    quietDeltaC         2e-05;"),
+              std::string::npos);
 }
 
 TEST(CaseWriter, TurbulenceModelAndItsFields) {

@@ -97,7 +97,8 @@ TEST(SpecKeys, TheAllowedRangeIsTheOneErrorsState) {
 }
 
 TEST(SpecKeys, TheCaseCarriesEachKeyAndTheSolverReadsItsOwn) {
-    const auto spec = gc::readCaseSpec(kSource / "cases" / "case2-loose.ini", {"turbulence.model=LaunderSharma"});
+    const auto spec = gc::readCaseSpec(kSource / "cases" / "case2-loose.ini",
+                                       {"turbulence.model=LaunderSharma", "time.quiet_outer_correctors=1"});
     const auto files = gc::caseFiles(spec);
     const std::string sources = solverSources();
     for (const auto& k : gc::specKeys()) {

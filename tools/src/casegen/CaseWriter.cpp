@@ -184,7 +184,13 @@ std::string fvSchemes(const CaseSpec& s) {
 // in an iteration whose result the next one replaces (docs/performance.md).
 // fluxMemory: the share of the old face flux a step keeps (fluxMemory.H).
 // nQuietOuterCorrectors: the outer iterations of a step once the dense
-// packing changes slowly (packingPimpleControl.H).
+// packing changes slowly (packingPimpleControl.H), written only when on.
+std::string quietOuterControls(const CaseSpec& s) {
+    if (s.time.quietOuterCorrectors == 0) return "";
+    return fmt::format("    nQuietOuterCorrectors {};\n    quietDeltaC         {:.10g};\n",
+                       s.time.quietOuterCorrectors, s.time.quietDeltaC);
+}
+
 std::string fvSolution(const CaseSpec& s) {
     const char* predictor = foamSwitch(s.time.mixturePredictor);
     return foamHeader(s, "dictionary", "fvSolution") + fmt::format(
@@ -195,12 +201,11 @@ std::string fvSolution(const CaseSpec& s) {
         "    \"(Us|Uf)\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-9; relTol 0.01; }}\n"
         "    \"(Us|Uf)Final\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-9; relTol 0; }}\n"
         "    \"(k|epsilon)(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
-        "}}\n\nPIMPLE\n{{\n    nOuterCorrectors    {};\n    nQuietOuterCorrectors {};\n"
-        "    quietDeltaC         {:.10g};\n    nCorrectors         1;\n"
+        "}}\n\nPIMPLE\n{{\n    nOuterCorrectors    {};\n{}    nCorrectors         1;\n"
         "    nNonOrthogonalCorrectors 0;\n    momentumPredictor   {};\n"
         "    consistent          {};\n    fluxMemory          {};\n"
         "    p_rghRefPoint       {};\n    p_rghRefValue       0;\n}}\n",
-        s.time.outerCorrectors, s.time.quietOuterCorrectors, s.time.quietDeltaC, predictor, predictor,
+        s.time.outerCorrectors, quietOuterControls(s), predictor, predictor,
         s.time.fluxMemory == 1 ? "courant" : "relative",
         pressureReferencePoint(s));
 }

@@ -112,6 +112,9 @@ void require(bool ok, const std::string& where, const std::string& key, double v
 // Counts and switches are whole numbers: checked as they are read.
 void setNumber(const NumericKey& k, const Field& f, const std::string& where, double v) {
     if (k.kind == Kind::Count) require(v >= 1 && v == std::floor(v), where, k.name, v, "a whole number >= 1");
+    if (k.kind == Kind::CountOrOff) {
+        require(v == 0 || (v >= 1 && v == std::floor(v)), where, k.name, v, "0 (off) or a whole number >= 1");
+    }
     if (k.kind == Kind::Switch) require(v == 0 || v == 1, where, k.name, v, "0 or 1");
     setValue(f, v);
 }

@@ -47,8 +47,9 @@ struct CaseSpec {
         double minDeltaT = 1e-8;
         int outerCorrectors = 3;
         // Outer iterations of a step after one in which the dense packing
-        // changed by less than quietDeltaC (packingPimpleControl.H)
-        int quietOuterCorrectors = 3;
+        // changed by less than quietDeltaC (packingPimpleControl.H); 0: off,
+        // every step takes outerCorrectors
+        int quietOuterCorrectors = 0;
         double quietDeltaC = 5e-5;
         int mixturePredictor = 1;  // 1: mixture predictor + SIMPLEC, 0: neither
         int fluxMemory = 0;        // the old face flux's share: 0 relative (v1912's), 1 courant

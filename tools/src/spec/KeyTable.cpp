@@ -136,8 +136,9 @@ const std::vector<NumericKey> kNumericKeys = {
          "smallest time step: a run that needs less has diverged and stops [s]", "controlDict: minDeltaT"},
         {"time.outer_correctors", GC_FIELD(time.outerCorrectors), {}, Kind::Count,
          "PIMPLE outer iterations of a step", "fvSolution: nOuterCorrectors"},
-        {"time.quiet_outer_correctors", GC_FIELD(time.quietOuterCorrectors), {}, Kind::Count,
-         "outer iterations of a step after one in which the dense packing changed by less than quiet_delta_c",
+        {"time.quiet_outer_correctors", GC_FIELD(time.quietOuterCorrectors), {}, Kind::CountOrOff,
+         "outer iterations of a step after one in which the dense packing changed by less than quiet_delta_c; "
+         "0: every step takes outer_correctors",
          "fvSolution: nQuietOuterCorrectors"},
         {"time.quiet_delta_c", GC_FIELD(time.quietDeltaC), fraction("quiet_delta_c"), R,
          "largest change of c in a step, where c > c_o, after which a step is quiet", "fvSolution: quietDeltaC"},
@@ -245,6 +246,7 @@ std::string closuresAllowed(const NumericKey& k) {
 
 std::string allowedOf(const NumericKey& k) {
     if (k.kind == Kind::Count) return "a whole number >= 1";
+    if (k.kind == Kind::CountOrOff) return "0 (off) or a whole number >= 1";
     if (k.kind == Kind::Switch) return "0 or 1";
     if (!k.range) return closuresAllowed(k);
     const CaseSpec defaults;
@@ -254,7 +256,8 @@ std::string allowedOf(const NumericKey& k) {
 const char* typeOf(Kind kind) {
     switch (kind) {
         case Kind::Real: return "number";
-        case Kind::Count: return "integer";
+        case Kind::Count:
+        case Kind::CountOrOff: return "integer";
         case Kind::Switch: return "switch";
     }
     throw std::logic_error("unnamed Kind");

@@ -14,7 +14,7 @@
 
 namespace gc::keys {
 
-enum class Kind { Real, Count, Switch };  // Count: whole >= 1; Switch: 0 or 1
+enum class Kind { Real, Count, CountOrOff, Switch };  // Count: whole >= 1; CountOrOff: 0 too; Switch: 0 or 1
 
 using Field = std::variant<double*, int*>;
 using Range = std::function<std::optional<std::string>(const CaseSpec&, double)>;  // "allowed ..." if out
