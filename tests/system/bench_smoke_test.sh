@@ -26,9 +26,9 @@ grep -q "^nProcs : 2" "$work/reference-2ranks/log.solver" || { echo "reference n
 # --to-solution: both long cases on one grid, one after the other and side
 # by side; each row holds the run's own steps and its H and L at the end.
 # A --set reaches every case the bench runs (side by side: the quiet outer
-# correctors).
+# correctors off, where the specs have 1).
 for mode in sequential side-by-side; do
-    extra=(); [ "$mode" = side-by-side ] && extra=(--side-by-side --set time.quiet_outer_correctors=1)
+    extra=(); [ "$mode" = side-by-side ] && extra=(--side-by-side --set time.quiet_outer_correctors=0)
     dir=$work/to-solution-$mode
     collapse bench --to-solution --cell-size 0.01 --loose-time 0.02 --dense-time 0.02 --ranks 1 \
         "${extra[@]}" --out "$dir" > "$dir.out" 2>&1 || { cat "$dir.out"; exit 1; }
@@ -41,7 +41,7 @@ for mode in sequential side-by-side; do
         L=$(tail -1 "$run/postProcessing/collapse/0/collapseDiagnostics.dat" | awk '{ printf "%.2f", 100 * $3 }')
         check "$name L at the end ($mode)" "$(echo "$row" | awk '{ print $10 }')" near "$L:0.005"
         quiet=$(awk '$1 == "nQuietOuterCorrectors" { print $2 + 0 }' "$run/system/fvSolution")
-        check "$name quiet outer correctors ($mode)" "${quiet:-0}" near "$([ "$mode" = side-by-side ] && echo 1 || echo 0):0"
+        check "$name quiet outer correctors ($mode)" "${quiet:-0}" near "$([ "$mode" = side-by-side ] && echo 0 || echo 1):0"
     done
 done
 grep -q "(the runs side by side, at the same time)" "$work/to-solution-side-by-side/to-solution.txt" \

@@ -193,13 +193,14 @@ TEST(CaseWriter, MixturePredictorSwitchesPredictorAndSimplecTogether) {
 }
 
 TEST(CaseWriter, QuietOuterCorrectorsAreWrittenOnlyWhenOn) {
-    const auto off = gc::caseFiles(gc::readCaseSpec(kCases / "case3-dense.ini", {"outer_correctors=9"}));
+    const auto off = gc::caseFiles(
+        gc::readCaseSpec(kCases / "case3-dense.ini", {"outer_correctors=9", "quiet_outer_correctors=0"}));
     EXPECT_NE(off.at("system/fvSolution").find("nOuterCorrectors    9;"), std::string::npos);
     EXPECT_EQ(off.at("system/fvSolution").find("Quiet"), std::string::npos)
         << "with quiet_outer_correctors 0 every step takes outer_correctors";
     const auto on = gc::caseFiles(
-        gc::readCaseSpec(kCases / "case3-dense.ini", {"quiet_outer_correctors=1", "quiet_delta_c=2e-5"}));
-    EXPECT_NE(on.at("system/fvSolution").find("nQuietOuterCorrectors 1;\n    quietDeltaC         2e-05;"),
+        gc::readCaseSpec(kCases / "case3-dense.ini", {"quiet_outer_correctors=2", "quiet_delta_c=2e-5"}));
+    EXPECT_NE(on.at("system/fvSolution").find("nQuietOuterCorrectors 2;\n    quietDeltaC         2e-05;"),
               std::string::npos);
 }
 

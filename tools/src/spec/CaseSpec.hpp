@@ -49,7 +49,7 @@ struct CaseSpec {
         // Outer iterations of a step after one in which the dense packing
         // changed by less than quietDeltaC (packingPimpleControl.H); 0: off,
         // every step takes outerCorrectors
-        int quietOuterCorrectors = 0;
+        int quietOuterCorrectors = 1;
         double quietDeltaC = 5e-5;
         int mixturePredictor = 1;  // 1: mixture predictor + SIMPLEC, 0: neither
         int fluxMemory = 0;        // the old face flux's share: 0 relative (v1912's), 1 courant
