@@ -56,14 +56,17 @@ int validateCampaign(const Args& args, Context& ctx) {
         "collapse campaign validate --out DIR --experiments DIR [--cell-size M] "
         "[--dense-cell-size M] [--loose-end S] [--dense-end S] [--jobs N] [--cases DIR] [--reference-data DIR]";
     std::string out, experiments;
-    double looseCell = 0.002, denseCell = 0.002, looseEnd = 0, denseEnd = 0;
+    // The paper's grid: on 2 mm the dense runout is 20 % short of it (docs/numerics.md)
+    double looseCell = 0.001, denseCell = 0.001, looseEnd = 0, denseEnd = 0;
     CampaignOptions common;
     po::options_description desc("options");
     desc.add_options()
         ("out", po::value(&out)->required(), "campaign folder (runs/, validation-*.txt, report/); a rerun resumes it")
         ("experiments", po::value(&experiments)->required(), "folder of the digitized Rondon et al. (2011) files")
-        ("cell-size", po::value(&looseCell)->default_value(looseCell, "0.002"), "grid of Case 2 [m]; the paper's is 0.001")
-        ("dense-cell-size", po::value(&denseCell)->default_value(denseCell, "0.002"), "grid of Case 3 [m]")
+        ("cell-size", po::value(&looseCell)->default_value(looseCell, "0.001, the paper's"),
+         "grid of Case 2 [m]; 0.002 for a quick campaign")
+        ("dense-cell-size", po::value(&denseCell)->default_value(denseCell, "0.001, the paper's"),
+         "grid of Case 3 [m]; 0.002 for a quick campaign")
         ("loose-end", po::value(&looseEnd)->default_value(looseEnd, "the spec's, 1.32"),
          "end time of Case 2 [s]; past the experiment's rest (about 4 s) for the long-run checks")
         ("dense-end", po::value(&denseEnd)->default_value(denseEnd, "the spec's, 12"),
