@@ -4,6 +4,7 @@
 #include "SolidStress.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -12,6 +13,9 @@ namespace gc::closures {
 void validate(const SettledContactParameters& s, const ModelParameters& p) {
     if (!(s.cSettled > 0.0 && s.cSettled < p.c0)) {
         throw ParameterError("c_settled", s.cSettled, fmt::format("in (0, c_o = {:g})", p.c0));
+    }
+    if (!(s.dilationStrain >= 0.0)) {
+        throw ParameterError("dilation_strain", s.dilationStrain, ">= 0 (0: off)");
     }
 }
 
@@ -23,6 +27,16 @@ double contactOnset(double previous, double c, double D, double Drest,
                     const SettledContactParameters& s, const ModelParameters& p) {
     if (D >= Drest || c < s.cSettled) return p.c0;
     return std::min(previous, c);
+}
+
+double preparedOnset(double c, double load, const ModelParameters& p) {
+    return c - (elasticConcentration(load, p) - p.c0);  // Eq. (13) carries the load at c
+}
+
+double shearedOnset(double previous, double c, double strain,
+                    const SettledContactParameters& s, const ModelParameters& p) {
+    const double kept = std::min(previous, std::max(c, p.c0)) - p.c0;
+    return p.c0 + kept * std::exp(-strain / s.dilationStrain);
 }
 
 // c* = c_o leaves c unchanged to the last bit: c + 0.

@@ -13,6 +13,14 @@
 // neighbours by less than a grain in the time they take to settle by one,
 // D < w(c) / d with w the hindered settling velocity of Eq. (19); a shear
 // faster than that breaks the contacts (c* back to c_o).
+//
+// Shear dilation (dilationStrain > 0): Eq. (13) with its onset at c_o gives
+// a packing prepared above c_o (Case 3's column at 0.58) an elastic
+// pressure far above its weight, which dilates the whole column as soon as
+// the tank's water lets it. A packing at rest keeps the packing it was
+// prepared with; it dilates where it is sheared. With the option the
+// case starts from c* = preparedOnset (each cell's contacts carry the
+// grains above it) and c* relaxes to c_o with the shear strain.
 #pragma once
 
 #include "Parameters.hpp"
@@ -21,9 +29,12 @@ namespace gc::closures {
 
 struct SettledContactParameters {
     double cSettled = 0.5;  // the loosest c at which grains at rest form contacts
+    // Shear strain over which a packing prepared above c_o loses the onset
+    // it was prepared with (shear dilation); 0: off, Eq. (13)'s c_o throughout
+    double dilationStrain = 0.0;
 };
 
-// Throws ParameterError unless 0 < cSettled < c_o.
+// Throws ParameterError unless 0 < cSettled < c_o and dilationStrain >= 0.
 void validate(const SettledContactParameters& s, const ModelParameters& p);
 
 // The shear rate below which grains at c are at rest: w_s (1 - c)^n / d
@@ -38,7 +49,20 @@ double restShearRate(double ws, double n, double c, double d);
 double contactOnset(double previous, double c, double D, double Drest,
                     const SettledContactParameters& s, const ModelParameters& p);
 
-// Eq. (13) with its onset at c* <= c_o: p_se(c + c_o - c*) [Pa], and its
+// Shear dilation: the onset of a packing prepared at c above c_o that
+// carries the load [Pa] by its contacts, c - (c_e(load) - c_o) with c_e the
+// inverse of Eq. (13). Such a packing is at rest under Eq. (13), where with
+// the onset at c_o it would push its grains apart at up to 1e5 Pa.
+double preparedOnset(double c, double load, const ModelParameters& p);
+
+// The onset of a packing above c_o after a shear strain D dt: it follows c
+// down as the packing dilates, and relaxes towards c_o over the strain
+// dilationStrain, c_o + (min(c*, c) - c_o) exp(-D dt / dilationStrain):
+// a dense packing dilates where, and as far as, it is sheared.
+double shearedOnset(double previous, double c, double strain,
+                    const SettledContactParameters& s, const ModelParameters& p);
+
+// Eq. (13) with its onset at c*: p_se(c + c_o - c*) [Pa], and its
 // derivative in c. With c* = c_o, Eq. (13) itself.
 double settledElasticPressure(double c, double onset, const ModelParameters& p);
 double settledElasticPressureDerivative(double c, double onset, const ModelParameters& p);

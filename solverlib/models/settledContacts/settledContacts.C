@@ -18,6 +18,8 @@ gc::closures::SettledContactParameters readCoeffs(const Foam::dictionary& dict)
 {
     gc::closures::SettledContactParameters coeffs;
     coeffs.cSettled = dict.lookupOrDefault<Foam::scalar>("c_settled", coeffs.cSettled);
+    coeffs.dilationStrain =
+        dict.lookupOrDefault<Foam::scalar>("dilation_strain", coeffs.dilationStrain);
     return coeffs;
 }
 
@@ -58,7 +60,8 @@ Foam::settledContacts::settledContacts
     if (active_)
     {
         granularProperties::validateIn(optionDict(dict), coeffs_, params_);
-        Info<< "Settled contacts: on, c_settled " << coeffs_.cSettled << endl;
+        Info<< "Settled contacts: on, c_settled " << coeffs_.cSettled
+            << ", dilation_strain " << coeffs_.dilationStrain << endl;
     }
 }
 
@@ -71,9 +74,21 @@ void Foam::settledContacts::correct(const volScalarField& c, const scalarField& 
     {
         return;
     }
+    // A prepared packing's onset decays with the strain of the step, so it
+    // is taken from the step's start: every outer iteration gives the same
+    const bool dilation = coeffs_.dilationStrain > 0;
+    const scalarField& start =
+        dilation ? onset_.oldTime().primitiveField() : onset_.primitiveField();
+    const scalar dt = onset_.mesh().time().deltaTValue();
     forAll(onset_, i)
     {
         const scalar ci = max(c[i], scalar(0));
+        if (dilation && start[i] > params_.c0)
+        {
+            onset_[i] =
+                gc::closures::shearedOnset(start[i], ci, D[i]*dt, coeffs_, params_);
+            continue;
+        }
         const scalar Drest = gc::closures::restShearRate(ws_, n_, ci, d_);
         onset_[i] = gc::closures::contactOnset(onset_[i], ci, D[i], Drest, coeffs_, params_);
     }

@@ -14,6 +14,11 @@ Description
     p_se(c + c_o - c*). A shear faster than w(c)/d breaks the contacts (c*
     back to c_o). Off, c* is c_o everywhere and Eq. (13) is the paper's.
 
+    With dilation_strain > 0, a packing prepared above c_o starts from the
+    c* written into 0/cContactOnset by `collapse generate` (its contacts
+    carrying the grains above it) and keeps it until sheared: c* relaxes to
+    c_o over that shear strain (shear dilation, docs/physics.md).
+
     c* is a history: it is written with the fields when the option is on
     and read back on a restart (c_o where absent).
 
@@ -24,6 +29,7 @@ Usage
     {
         active      yes;
         c_settled   0.5;    // the loosest c at which grains at rest touch
+        dilation_strain 0.3; // optional, 0 (off) by default
     }
     \endverbatim
 

@@ -65,3 +65,40 @@ TEST(SettledContacts, ValidatesTheLoosestSettledConcentration) {
     EXPECT_THROW(cl::validate(cl::SettledContactParameters{0.55}, kTable1), cl::ParameterError);
     EXPECT_THROW(cl::validate(cl::SettledContactParameters{0.0}, kTable1), cl::ParameterError);
 }
+
+TEST(SettledContacts, PreparedOnsetCarriesTheLoadAtThePreparedPacking) {
+    // Case 3's column at 0.58, 4.2 cm of it above: 356 Pa of submerged weight,
+    // carried by an excess of 4.4e-3 over the onset instead of the 0.03 over c_o
+    // that gives Eq. (13) 2.6e5 Pa
+    const double load = (2500 - 1010) * 9.81 * 0.58 * 0.042;
+    const double onset = cl::preparedOnset(0.58, load, kTable1);
+    EXPECT_NEAR(cl::settledElasticPressure(0.58, onset, kTable1), load, 1e-9 * load);
+    EXPECT_NEAR(0.58 - onset, 4.4e-3, 1e-4);
+    EXPECT_GT(cl::elasticPressure(0.58, kTable1), 2.5e5);
+    // No load: the onset is the packing itself
+    EXPECT_NEAR(cl::preparedOnset(0.58, 0.0, kTable1), 0.58, 1e-12);
+}
+
+TEST(SettledContacts, ShearedOnsetRelaxesToCoOverTheDilationStrain) {
+    cl::SettledContactParameters s;
+    s.dilationStrain = 0.3;
+    const double c0 = kTable1.c0;
+    // Unsheared: kept; sheared by the dilation strain: 1/e of the excess left
+    EXPECT_EQ(cl::shearedOnset(0.576, 0.58, 0.0, s, kTable1), 0.576);
+    EXPECT_NEAR(cl::shearedOnset(0.576, 0.58, 0.3, s, kTable1), c0 + 0.026 / std::exp(1.0), 1e-12);
+    // Two half strains are one whole
+    const double half = cl::shearedOnset(0.576, 0.58, 0.15, s, kTable1);
+    EXPECT_NEAR(cl::shearedOnset(half, 0.58, 0.15, s, kTable1), cl::shearedOnset(0.576, 0.58, 0.3, s, kTable1),
+                1e-12);
+    // A packing that dilates below its onset takes it down with it, never below c_o
+    EXPECT_EQ(cl::shearedOnset(0.576, 0.57, 0.0, s, kTable1), 0.57);
+    EXPECT_EQ(cl::shearedOnset(0.576, 0.52, 0.0, s, kTable1), c0);
+}
+
+TEST(SettledContacts, ValidatesTheDilationStrain) {
+    cl::SettledContactParameters s;
+    s.dilationStrain = 0.3;
+    EXPECT_NO_THROW(cl::validate(s, kTable1));
+    s.dilationStrain = -0.1;
+    EXPECT_THROW(cl::validate(s, kTable1), cl::ParameterError);
+}

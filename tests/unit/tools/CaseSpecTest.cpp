@@ -1,6 +1,7 @@
 // Case specs: parsing, overrides, validation messages; case generation:
 // determinism, the refusal to overwrite another spec's case.
 #include "casegen/CaseWriter.hpp"
+#include "closures/SettledContacts.hpp"
 #include "closures/SolidStress.hpp"
 #include "common/Errors.hpp"
 #include "spec/CaseSpec.hpp"
@@ -244,4 +245,39 @@ TEST(CaseWriter, StaticPileCarriesItsWeightCellByCell) {
     const auto column = gc::caseFiles(gc::readCaseSpec(kCases / "case1-dry.ini", {}));
     EXPECT_NE(column.at("0/c").find("internalField   uniform 0;"), std::string::npos);
     EXPECT_NE(column.at("system/setFieldsDict").find("boxToCell"), std::string::npos);
+}
+
+TEST(CaseWriter, ShearDilationStartsTheColumnFromItsPreparedContacts) {
+    const auto dense = kCases / "case3-dense.ini";
+    EXPECT_EQ(gc::caseFiles(gc::readCaseSpec(dense, {})).count("0/cContactOnset"), 0u) << "off by default";
+    const auto spec = gc::readCaseSpec(dense, {"settled_contacts.active=1", "dilation_strain=0.3"});
+    const auto onset = gc::preparedOnsets(spec);
+    ASSERT_EQ(onset.size(), 150u * 50u);
+    // Each column cell's contacts carry the 0.58 packing above its centre: at
+    // the bed 41 mm of it, in the top row 1 mm; beside the column, c_o
+    const double weight = (2500.0 - 1010.0) * 9.81 * 0.58;
+    EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[0], spec.model), weight * 0.041, 1e-6);
+    EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[150 * 20 + 29], spec.model), weight * 0.001, 1e-6);
+    EXPECT_DOUBLE_EQ(onset[30], spec.model.c0);          // x = 6.1 cm
+    EXPECT_DOUBLE_EQ(onset[150 * 21], spec.model.c0);    // y = 4.3 cm
+    const auto files = gc::caseFiles(spec);
+    EXPECT_NE(files.at("0/cContactOnset").find("internalField   nonuniform List<scalar>\n7500\n("),
+              std::string::npos);
+    EXPECT_NE(files.at("constant/granularProperties").find("dilation_strain 0.3;"), std::string::npos);
+    // The loose column, 4.8 cm at 0.553: Eq. (13) from c_o would carry 90 Pa
+    // of the 380 at its bed; prepared, its contacts carry it all, from an
+    // onset below c_o
+    const auto looseSpec =
+        gc::readCaseSpec(kCases / "case2-loose.ini", {"settled_contacts.active=1", "dilation_strain=0.3"});
+    const auto loose = gc::preparedOnsets(looseSpec);
+    const double looseWeight = (2500.0 - 1010.0) * 9.81 * 0.553 * 0.047;
+    EXPECT_NEAR(gc::closures::settledElasticPressure(0.553, loose[0], looseSpec.model), looseWeight, 1e-6);
+    EXPECT_LT(loose[0], looseSpec.model.c0);
+    EXPECT_LT(gc::closures::elasticPressure(0.553, looseSpec.model), 0.25 * looseWeight);
+    // Without settled contacts there is no onset to keep
+    EXPECT_NE(errorOf(dense, {"dilation_strain=0.3"})
+                  .find("settled_contacts.dilation_strain = 0.3 is out of range: allowed 0 (off), or > 0 with "
+                        "settled_contacts.active = 1"),
+              std::string::npos)
+        << errorOf(dense, {"dilation_strain=0.3"});
 }

@@ -93,6 +93,23 @@ std::vector<double> pileConcentration(const CaseSpec& s) {
     return c;
 }
 
+std::vector<double> preparedOnsets(const CaseSpec& s) {
+    const auto& g = s.geometry;
+    // The submerged weight of the grains above a cell's centre, per unit area
+    const double weight = (s.material.rhoS - s.material.rhoF) * s.material.g * g.ci;
+    std::vector<double> onset;
+    onset.reserve(static_cast<std::size_t>(s.cellsX()) * s.cellsY());
+    for (int j = 0; j < s.cellsY(); ++j) {
+        for (int i = 0; i < s.cellsX(); ++i) {
+            const double x = (i + 0.5) * s.cellSize, y = (j + 0.5) * s.cellSize;
+            const bool inColumn = x < g.columnWidth && y < g.columnHeight;
+            onset.push_back(inColumn ? closures::preparedOnset(g.ci, weight * (g.columnHeight - y), s.model)
+                                     : s.model.c0);
+        }
+    }
+    return onset;
+}
+
 double shedBoundary(const CaseSpec& spec) { return spec.geometry.columnWidth + 0.005; }
 
 // The function object names it with OpenFOAM's %g-like Foam::name.
@@ -160,6 +177,16 @@ std::string concentrationField(const CaseSpec& s) {
         kScalarPatches);
 }
 
+// Shear dilation: the column starts from the onset at which its contacts
+// carry it; setFields leaves the field alone.
+std::string contactOnsetField(const CaseSpec& s) {
+    const auto onset = preparedOnsets(s);
+    return fieldWithInternal(
+        s, "volScalarField", "cContactOnset", "[0 0 0 0 0 0 0]",
+        fmt::format("nonuniform List<scalar>\n{}\n(\n{:.10g}\n)", onset.size(), fmt::join(onset, "\n")),
+        kScalarPatches);
+}
+
 // c is advected with the bounded vanLeer01 scheme: upwind's numerical
 // diffusion made H and L strongly grid-dependent (docs/numerics.md).
 std::string fvSchemes(const CaseSpec& s) {
@@ -223,14 +250,15 @@ std::string granularProperties(const CaseSpec& s) {
         "fluidTurbulence\n{{\n    type    {};\n    {}Coeffs {{ tau_c {:.10g}; }}\n}}\n\n"
         "D_small     {:.10g};\nnu_max      {:.10g};\nc_gap       {:.10g};\nc_residual  {:.10g};\n"
         "packing_compression       {:.10g};\npacking_compression_cells {};\n\n"
-        "settledContacts\n{{\n    active      {};\n    c_settled   {:.10g};\n}}\n\n"
+        "settledContacts\n{{\n    active      {};\n    c_settled   {:.10g};\n"
+        "    dilation_strain {:.10g};\n}}\n\n"
         "filmFriction\n{{\n    active      {};\n}}\n",
         s.material.rhoF, s.material.nuF, s.material.rhoS, s.material.d, m.a, m.b, m.I0, m.eta1,
         m.eta2, m.c0, m.cc, m.crcp, m.K, m.chi, m.Ce3, m.sigmaC, type, type, m.tauP.n, m.tauP.aE,
         m.tauP.bE, m.tauP.cm, s.turbulence.model, s.turbulence.model, s.turbulence.coupling.tauC,
         r.DSmall, r.nuMax, r.cGap, r.cResidual, r.packingCompression, r.packingCompressionCells,
         foamSwitch(s.settledContacts.active), s.settledContacts.coeffs.cSettled,
-        foamSwitch(s.filmFriction.active));
+        s.settledContacts.coeffs.dilationStrain, foamSwitch(s.filmFriction.active));
 }
 
 // Launder-Sharma: k = epsilon tilde = 0 on no-slip walls (small values, as
@@ -275,6 +303,7 @@ std::map<std::string, std::string> caseFiles(const CaseSpec& s) {
         {s.name + ".foam", ""},
     };
     if (s.turbulence.model != "laminar") addTurbulenceFields(s, files);
+    if (s.shearDilation()) files["0/cContactOnset"] = contactOnsetField(s);
     return files;
 }
 

@@ -44,6 +44,14 @@ std::string foamField(const CaseSpec& spec, const char* cls, const char* name, c
 // 0 above the pile.
 std::vector<double> pileConcentration(const CaseSpec& spec);
 
+// The onset of each cell's contact law (0/cContactOnset) of a column under
+// shear dilation (settled_contacts.dilation_strain > 0), in blockMesh's
+// order: closures::preparedOnset of c_i at the submerged weight of the
+// column above the cell centre, (rho_s - rho_f) g c_i (column_height - y);
+// c_o outside the column. Below c_o (the loose column) the onset is
+// a settled contact's, kept at rest and broken by shear.
+std::vector<double> preparedOnsets(const CaseSpec& spec);
+
 // Where the grains count as shed by the column (the diagnostics' solid_beyond):
 // half a centimetre past the initial face, since the dense column's dilatancy
 // moves its face by 1-3 mm without anything leaving it.

@@ -171,6 +171,9 @@ bool isMultiple(double length, double cell) {
 
 int CaseSpec::cellsX() const { return static_cast<int>(std::lround(geometry.tankLength / cellSize)); }
 int CaseSpec::cellsY() const { return static_cast<int>(std::lround(geometry.tankHeight / cellSize)); }
+bool CaseSpec::shearDilation() const {
+    return settledContacts.active == 1 && settledContacts.coeffs.dilationStrain > 0 && geometry.deposit == "column";
+}
 
 CaseSpec readCaseSpec(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
     const IniFile ini = IniFile::read(path);

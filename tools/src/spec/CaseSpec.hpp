@@ -59,7 +59,7 @@ struct CaseSpec {
     // "Settled contacts"); not the paper's model, off by default.
     struct SettledContacts {
         int active = 0;
-        closures::SettledContactParameters coeffs;  // c_settled, checked by closures::validate
+        closures::SettledContactParameters coeffs;  // c_settled, dilation_strain; closures::validate
     } settledContacts;
     // The Coulomb friction of grains resting in cells below c_o (docs/numerics.md,
     // "Partly filled cells"), on by default.
@@ -76,6 +76,8 @@ struct CaseSpec {
 
     int cellsX() const;
     int cellsY() const;
+    // Shear dilation of a column prepared above c_o: 0/cContactOnset is written
+    bool shearDilation() const;
 };
 
 // Reads `path`, applies `overrides` ("key=value" or "section.key=value"),

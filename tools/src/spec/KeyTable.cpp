@@ -166,6 +166,13 @@ const std::vector<NumericKey> kNumericKeys = {
          "granularProperties: active"},
         {"settled_contacts.c_settled", GC_FIELD(settledContacts.coeffs.cSettled), kClosures, R,
          "the loosest c at which grains at rest touch", "granularProperties: c_settled"},
+        {"settled_contacts.dilation_strain", GC_FIELD(settledContacts.coeffs.dilationStrain),
+         when([](const CaseSpec& s, double v) { return v == 0 || (v > 0 && s.settledContacts.active == 1); },
+              "0 (off), or > 0 with settled_contacts.active = 1"),
+         R,
+         "shear strain over which a column loses the contacts it was prepared with (shear dilation, not the "
+         "paper's model; the case starts from them, 0/cContactOnset); 0: off",
+         "granularProperties: dilation_strain"},
         {"film_friction.active", GC_FIELD(filmFriction.active), {}, Kind::Switch,
          "1: grains resting in cells below c_o carry the Coulomb friction of their load (Eq. (17) at a free "
          "surface); 0: none below c_o, Eqs. (13)-(17) on the cell averages as written",
