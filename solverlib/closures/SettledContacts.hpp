@@ -49,10 +49,12 @@ double restShearRate(double ws, double n, double c, double d);
 double contactOnset(double previous, double c, double D, double Drest,
                     const SettledContactParameters& s, const ModelParameters& p);
 
-// Shear dilation: the onset of a packing prepared at c above c_o that
-// carries the load [Pa] by its contacts, c - (c_e(load) - c_o) with c_e the
-// inverse of Eq. (13). Such a packing is at rest under Eq. (13), where with
-// the onset at c_o it would push its grains apart at up to 1e5 Pa.
+// Shear dilation: the onset of a packing prepared at c that carries the
+// load [Pa] by its contacts, c - (c_e(load) - c_o) with c_e the inverse of
+// Eq. (13). Such a packing is at rest under Eq. (13), where with the onset
+// at c_o a dense one pushes its grains apart (2.6e5 Pa at Case 3's 0.58)
+// and a loose one carries only part of its weight (Case 2's 0.553: 90 of
+// 380 Pa at the bed); a loose one's onset is below c_o.
 double preparedOnset(double c, double load, const ModelParameters& p);
 
 // The onset of a packing above c_o after a shear strain D dt: it follows c

@@ -78,36 +78,40 @@ std::string foamField(const CaseSpec& s, const char* cls, const char* name, cons
     return fieldWithInternal(s, cls, name, dims, fmt::format("uniform {}", value), patches);
 }
 
+namespace {
+
+// f at every cell centre, in blockMesh's order (x fastest); f takes the
+// centre in cells, (i + 0.5, j + 0.5)
+template <class AtCentre>
+std::vector<double> cellByCell(const CaseSpec& s, AtCentre f) {
+    std::vector<double> values;
+    values.reserve(static_cast<std::size_t>(s.cellsX()) * s.cellsY());
+    for (int j = 0; j < s.cellsY(); ++j) {
+        for (int i = 0; i < s.cellsX(); ++i) values.push_back(f(i + 0.5, j + 0.5));
+    }
+    return values;
+}
+
+}  // namespace
+
 std::vector<double> pileConcentration(const CaseSpec& s) {
     const auto& g = s.geometry;
     const double weight = (s.material.rhoS - s.material.rhoF) * s.material.g;
-    std::vector<double> c;
-    c.reserve(static_cast<std::size_t>(s.cellsX()) * s.cellsY());
-    for (int j = 0; j < s.cellsY(); ++j) {
-        for (int i = 0; i < s.cellsX(); ++i) {
-            const double depth =
-                g.columnHeight - g.pileSlope * (i + 0.5) * s.cellSize - (j + 0.5) * s.cellSize;
-            c.push_back(depth > 0 ? closures::elasticConcentration(weight * depth, s.model) : 0.0);
-        }
-    }
-    return c;
+    return cellByCell(s, [&](double i, double j) {
+        const double depth = g.columnHeight - g.pileSlope * i * s.cellSize - j * s.cellSize;
+        return depth > 0 ? closures::elasticConcentration(weight * depth, s.model) : 0.0;
+    });
 }
 
 std::vector<double> preparedOnsets(const CaseSpec& s) {
     const auto& g = s.geometry;
     // The submerged weight of the grains above a cell's centre, per unit area
     const double weight = (s.material.rhoS - s.material.rhoF) * s.material.g * g.ci;
-    std::vector<double> onset;
-    onset.reserve(static_cast<std::size_t>(s.cellsX()) * s.cellsY());
-    for (int j = 0; j < s.cellsY(); ++j) {
-        for (int i = 0; i < s.cellsX(); ++i) {
-            const double x = (i + 0.5) * s.cellSize, y = (j + 0.5) * s.cellSize;
-            const bool inColumn = x < g.columnWidth && y < g.columnHeight;
-            onset.push_back(inColumn ? closures::preparedOnset(g.ci, weight * (g.columnHeight - y), s.model)
-                                     : s.model.c0);
-        }
-    }
-    return onset;
+    return cellByCell(s, [&](double i, double j) {
+        const double x = i * s.cellSize, y = j * s.cellSize;
+        const bool inColumn = x < g.columnWidth && y < g.columnHeight;
+        return inColumn ? closures::preparedOnset(g.ci, weight * (g.columnHeight - y), s.model) : s.model.c0;
+    });
 }
 
 double shedBoundary(const CaseSpec& spec) { return spec.geometry.columnWidth + 0.005; }
@@ -166,25 +170,25 @@ std::string setFieldsDict(const CaseSpec& s) {
 
 constexpr const char* kScalarPatches = "    \".*\" { type zeroGradient; }\n";
 
+// A dimensionless field given cell by cell, zero gradient on every wall
+std::string dimensionlessField(const CaseSpec& s, const char* name, const std::vector<double>& values) {
+    return fieldWithInternal(
+        s, "volScalarField", name, "[0 0 0 0 0 0 0]",
+        fmt::format("nonuniform List<scalar>\n{}\n(\n{:.10g}\n)", values.size(), fmt::join(values, "\n")),
+        kScalarPatches);
+}
+
 std::string concentrationField(const CaseSpec& s) {
     if (s.geometry.deposit == "column") {
         return foamField(s, "volScalarField", "c", "[0 0 0 0 0 0 0]", "0", kScalarPatches);
     }
-    const auto c = pileConcentration(s);
-    return fieldWithInternal(
-        s, "volScalarField", "c", "[0 0 0 0 0 0 0]",
-        fmt::format("nonuniform List<scalar>\n{}\n(\n{:.10g}\n)", c.size(), fmt::join(c, "\n")),
-        kScalarPatches);
+    return dimensionlessField(s, "c", pileConcentration(s));
 }
 
 // Shear dilation: the column starts from the onset at which its contacts
 // carry it; setFields leaves the field alone.
 std::string contactOnsetField(const CaseSpec& s) {
-    const auto onset = preparedOnsets(s);
-    return fieldWithInternal(
-        s, "volScalarField", "cContactOnset", "[0 0 0 0 0 0 0]",
-        fmt::format("nonuniform List<scalar>\n{}\n(\n{:.10g}\n)", onset.size(), fmt::join(onset, "\n")),
-        kScalarPatches);
+    return dimensionlessField(s, "cContactOnset", preparedOnsets(s));
 }
 
 // c is advected with the bounded vanLeer01 scheme: upwind's numerical

@@ -76,7 +76,8 @@ struct CaseSpec {
 
     int cellsX() const;
     int cellsY() const;
-    // Shear dilation of a column prepared above c_o: 0/cContactOnset is written
+    // Shear dilation of a column (not a pile, which starts at Eq. (13)'s
+    // equilibrium): 0/cContactOnset is written
     bool shearDilation() const;
 };
 
