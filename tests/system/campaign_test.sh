@@ -55,9 +55,22 @@ grep -q "generated from other parameters" "$out.other.log" || { cat "$out.other.
 short=$2/campaign-short
 rm -rf "$short"
 collapse campaign validate --out "$short" --experiments "$1" --cell-size 0.01 --dense-cell-size 0.01 \
-    --loose-end 0.3 --dense-end 0.4 > "$short.log" 2>&1 || { tail -30 "$short.log"; exit 1; }
+    --loose-end 0.3 --dense-end 0.4 --set settled_contacts.active=1 --set time.end=9 \
+    > "$short.log" 2>&1 || { tail -30 "$short.log"; exit 1; }
 for run in case2-loose:0.3 case3-dense:0.4; do
     grep -Eq "^endTime +${run#*:};" "$short/runs/${run%%:*}/system/controlDict" \
         || { grep endTime "$short/runs/${run%%:*}/system/controlDict"; exit 1; }
+    # --set reaches both cases, and the campaign's own end times win over it
+    grep -Eq "^settled_contacts.active = 1$" "$short/runs/${run%%:*}/case-spec.ini" \
+        || { grep settled_contacts "$short/runs/${run%%:*}/case-spec.ini"; exit 1; }
 done
-echo "campaign end to end, resumed, guarded, with its own end times: ok"
+# A bad --set names its key and stops before the campaign folder exists.
+bad=$2/campaign-bad
+rm -rf "$bad"
+if collapse campaign validate --out "$bad" --experiments "$1" --set settled_contacts.dilation_strain=-1 \
+    > "$bad.log" 2>&1; then
+    echo "a negative dilation strain was accepted"; exit 1
+fi
+grep -q "settled_contacts.dilation_strain = -1 is out of range" "$bad.log" && [ ! -e "$bad" ] \
+    || { cat "$bad.log"; ls -la "$bad"; exit 1; }
+echo "campaign end to end, resumed, guarded, with its own end times and settings: ok"

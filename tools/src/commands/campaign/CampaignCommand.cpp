@@ -35,8 +35,9 @@ struct CampaignCase {
     double endTime;       // 0: the spec's (1.32 s loose, 12 s dense)
 };
 
-std::vector<std::string> overridesOf(const CampaignCase& c) {
-    std::vector<std::string> sets{fmt::format("mesh.cell_size={:.17g}", c.cellSize)};
+// The user's --set first, so that the campaign's own grid and end times win.
+std::vector<std::string> overridesOf(const CampaignCase& c, std::vector<std::string> sets) {
+    sets.push_back(fmt::format("mesh.cell_size={:.17g}", c.cellSize));
     if (c.endTime != 0) sets.push_back(fmt::format("time.end={:.17g}", c.endTime));
     return sets;
 }
@@ -54,8 +55,10 @@ std::string checksText(const std::vector<Check>& checks) {
 int validateCampaign(const Args& args, Context& ctx) {
     const std::string usage =
         "collapse campaign validate --out DIR --experiments DIR [--cell-size M] "
-        "[--dense-cell-size M] [--loose-end S] [--dense-end S] [--jobs N] [--cases DIR] [--reference-data DIR]";
+        "[--dense-cell-size M] [--loose-end S] [--dense-end S] [--set key=value]... [--jobs N] [--cases DIR] "
+        "[--reference-data DIR]";
     std::string out, experiments;
+    std::vector<std::string> sets;
     // The paper's grid: on 2 mm the dense runout is 20 % short of it (docs/numerics.md)
     double looseCell = 0.001, denseCell = 0.001, looseEnd = 0, denseEnd = 0;
     CampaignOptions common;
@@ -70,7 +73,9 @@ int validateCampaign(const Args& args, Context& ctx) {
         ("loose-end", po::value(&looseEnd)->default_value(looseEnd, "the spec's, 1.32"),
          "end time of Case 2 [s]; past the experiment's rest (about 4 s) for the long-run checks")
         ("dense-end", po::value(&denseEnd)->default_value(denseEnd, "the spec's, 12"),
-         "end time of Case 3 [s]; 20 for the long-run checks");
+         "end time of Case 3 [s]; 20 for the long-run checks")
+        ("set", po::value(&sets)->composing(),
+         "override a spec value in both cases (repeatable), e.g. settled_contacts.active=1");
     addCampaignOptions(desc, common);
     const auto vm = parseOptions(desc, args, usage, ctx);
     if (!vm) return 0;
@@ -81,13 +86,16 @@ int validateCampaign(const Args& args, Context& ctx) {
     const auto measured = loadExperiments(experiments, fs::path(common.referenceData) / "rondon2011.ini");
     const std::vector<CampaignCase> plan{{"case2-loose", "loose", looseCell, looseEnd},
                                          {"case3-dense", "dense", denseCell, denseEnd}};
+    std::vector<CaseSpec> specs;
+    for (const auto& c : plan) {
+        specs.push_back(readCaseSpec(fs::path(common.cases) / (c.spec + ".ini"), overridesOf(c, sets)));
+    }
     const CaseLock folder = lockCampaignFolder(out);
     std::vector<fs::path> runDirs;
-    for (const auto& c : plan) {
-        const auto spec = readCaseSpec(fs::path(common.cases) / (c.spec + ".ini"), overridesOf(c));
-        runDirs.push_back(fs::path(out) / "runs" / c.spec);
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+        runDirs.push_back(fs::path(out) / "runs" / plan[i].spec);
         fs::create_directories(runDirs.back().parent_path());
-        writeCase(spec, runDirs.back());
+        writeCase(specs[i], runDirs.back());
     }
 
     InterruptGuard guard;
