@@ -21,6 +21,7 @@ add_library(gc_pipeline STATIC
     src/run/Slurm.cpp
     src/run/SlurmEngine.cpp
     src/run/TimeDirectories.cpp
+    src/run/Remap.cpp
     src/results/Extraction.cpp
     src/results/Hdf5File.cpp
     src/results/RunResults.cpp
@@ -58,6 +59,7 @@ add_library(gc_pipeline STATIC
     src/commands/closures/TaupCommand.cpp
     src/commands/extract/ExtractCommand.cpp
     src/commands/generate/GenerateCommand.cpp
+    src/commands/remap/RemapCommand.cpp
     src/commands/spec/SpecCommand.cpp
     src/commands/report/ReportCommand.cpp
     src/commands/run/RunCommand.cpp

@@ -9,6 +9,7 @@
 #include "commands/extract/ExtractCommand.hpp"
 #include "commands/figures/FiguresCommand.hpp"
 #include "commands/generate/GenerateCommand.hpp"
+#include "commands/remap/RemapCommand.hpp"
 #include "commands/report/ReportCommand.hpp"
 #include "commands/run/RunCommand.hpp"
 #include "commands/spec/SpecCommand.hpp"
@@ -29,6 +30,8 @@ const std::vector<Command>& topLevelCommands() {
         {"bench", "time this solver against twoPhaseEulerFoam on the same case (run on purpose)", bench},
         {"campaign", "the validation campaign in one command (campaign validate)", campaign},
         {"generate", "write an OpenFOAM case directory from a case spec", generate},
+        {"remap", "a case that starts from a run's fields at a written time, on another grid or settings",
+         remap},
         {"spec", "the keys of a case spec: type, default, allowed range, meaning", spec},
         {"run", "run case directories locally, a few at a time, resumable", runCommand},
         {"extract", "turn finished runs into HDF5 files (docs/hdf5-schema.md)", extract},
