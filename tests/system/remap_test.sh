@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # collapse remap: Case 2 on a coarse 5 mm grid run to 0.05 s, its state
 # mapped onto 4 mm and run on to 0.1 s with collapse run. The mapped case
-# starts from the run's grains (their volume kept to 1e-7, the fields' written digits: cell volume
-# weights), resumes at 0.05 s and ends with H and L near the 5 mm run's;
-# a time the run did not write, or a directory already run, is refused with
-# the times named and nothing written.
+# starts from the run's grains (cell volume weights: their volume kept to
+# 1e-7, the fields' written digits), resumes at 0.05 s and ends with H and
+# L within 3 % of the 5 mm run's;
+# a time the run did not write, another tank, or a directory already run,
+# is refused with the times or the tank named and nothing written.
 # Usage: remap_test.sh <case2-loose spec> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/../lib.sh"
@@ -38,6 +39,11 @@ status=0
 collapse remap "$base.src" --time 0.07 --out "$base.none" > "$base.none.log" 2>&1 || status=$?
 check "exit status of a time not written" "$status" near "3:0"
 grep -q "no written time t = 0.07; it has: 0.05, 0.1" "$base.none.log" || { cat "$base.none.log"; exit 1; }
+[ ! -e "$base.none" ] || { echo "a refused remap left $base.none behind"; exit 1; }
+status=0
+collapse remap "$base.src" --time 0.05 --out "$base.none" --set tank_height=0.12 > "$base.tank.log" 2>&1 || status=$?
+check "exit status of another tank" "$status" near "3:0"
+grep -q "allowed only the run's 0.12, 0.1 m" "$base.tank.log" || { cat "$base.tank.log"; exit 1; }
 [ ! -e "$base.none" ] || { echo "a refused remap left $base.none behind"; exit 1; }
 status=0
 collapse remap "$base.src" --time 0.05 --out "$base.4mm" --set cell_size=0.004 > "$base.again.log" 2>&1 || status=$?

@@ -30,6 +30,16 @@ void runUtility(const std::vector<std::string>& command, const fs::path& out) {
                               kRemapLog, tailOfFile(out / kRemapLog, 20)));
 }
 
+void requireSameTank(const CaseSpec& spec, const fs::path& source) {
+    const CaseSpec run = readCaseSpec(source / "case-spec.ini", {});
+    const auto& to = spec.geometry;
+    const auto& from = run.geometry;
+    if (to.tankLength == from.tankLength && to.tankHeight == from.tankHeight) return;
+    throw InputError(fmt::format("geometry.tank_length, tank_height = {:g}, {:g} m: allowed only the run's "
+                                 "{:g}, {:g} m (the walls' values beyond its tank would be mapped as 0)",
+                                 to.tankLength, to.tankHeight, from.tankLength, from.tankHeight));
+}
+
 }  // namespace
 
 std::string sourceTimeName(const fs::path& source, double time) {
@@ -55,6 +65,7 @@ std::string sourceTimeName(const fs::path& source, double time) {
 }
 
 std::string remapCase(const CaseSpec& spec, const fs::path& source, double time, const fs::path& out) {
+    requireSameTank(spec, source);
     const std::string name = sourceTimeName(source, time);
     if (hasWrittenTimes(out)) {
         throw InputError(fmt::format("{}: already holds written times ({}); remap into a new directory",
