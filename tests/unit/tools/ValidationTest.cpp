@@ -102,6 +102,26 @@ TEST(Validation, PaperChecksAndNormsOnKnownNumbers) {
     }
 }
 
+TEST(Validation, TheTopIsCheckedWhereTheMeasuredSurfaceIsFlat) {
+    const auto run = gc::readRunResults(syntheticRun("top-checks"));  // h(x) = 0.03 - 0.2 x at 0.66 s
+    // Flat within 1 mm from the wall to x = 2 cm, then falling
+    const gc::MeasuredSeries flat{"dense.profile.0.66", gc::MeasuredSeries::Kind::Profile, "loose", 0.66, false,
+                                  "", {{0.0, 0.031}, {0.01, 0.0305}, {0.02, 0.0302}, {0.05, 0.02}}};
+    auto named = byName(gc::buildChecks(run, {flat}, {}, "loose"));
+    const auto& top = named.at("top_height@0.66");
+    EXPECT_NEAR(top.reference, (0.031 + 0.0305 + 0.0302) / 3, 1e-12);
+    EXPECT_NEAR(top.value, (0.03 + 0.028 + 0.026) / 3, 1e-12);
+    EXPECT_NEAR(top.error, top.reference - top.value, 1e-12);
+    EXPECT_NE(top.description.find("x <= 2.00 cm"), std::string::npos) << top.description;
+
+    // A surface that falls from the wall on has no top to keep
+    const gc::MeasuredSeries slope{"loose.profile.0.66", gc::MeasuredSeries::Kind::Profile, "loose", 0.66, false,
+                                   "", {{0.0, 0.031}, {0.01, 0.0295}, {0.02, 0.028}}};
+    named = byName(gc::buildChecks(run, {slope}, {}, "loose"));
+    EXPECT_EQ(named.count("top_height@0.66"), 0u);
+    EXPECT_EQ(named.count("profile_rms@0.66"), 1u);
+}
+
 TEST(Validation, DenseRunsAreCheckedForDilatancyHeightAndRunout) {
     const fs::path run = syntheticRun("dense-checks");
     std::ofstream(run / "postProcessing/collapse/0/collapseDiagnostics.dat")

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -56,6 +57,38 @@ void addPaperCheck(std::vector<Check>& checks, const RunResults& run,
                       entry->unit == "cm", {}});
 }
 
+// The flat top of a measured free surface: its points from the wall on
+// while they lie within kFlatBand of its highest; at least three, or none.
+std::vector<Point> flatTop(const std::vector<Point>& surface) {
+    constexpr double kFlatBand = 0.001;  // [m]: the digitization's scatter on the top
+    double top = 0;
+    for (const auto& p : surface) top = std::max(top, p.y);
+    std::vector<Point> flat;
+    for (const auto& p : surface) {
+        if (p.y < top - kFlatBand) break;
+        flat.push_back(p);
+    }
+    return flat.size() >= 3 ? flat : std::vector<Point>{};
+}
+
+// How well the deposit keeps its top: the mean height of c = 0.5 over the
+// measured flat top against the measured mean there.
+void addTopCheck(std::vector<Check>& checks, const MeasuredSeries& m,
+                 const std::vector<diagnostics::ProfilePoint>& profile) {
+    const auto flat = flatTop(m.points);
+    if (flat.empty()) return;
+    double measured = 0;
+    double simulated = 0;
+    for (const auto& p : flat) {
+        measured += p.y / flat.size();
+        simulated += diagnostics::profileHeightAt(profile, p.x) / flat.size();
+    }
+    checks.push_back({fmt::format("top_height@{:g}", m.time),
+                      fmt::format("mean h(x) of c = 0.5 over the measured flat top (x <= {:.2f} cm) at {:g} s",
+                                  100 * flat.back().x, m.time),
+                      simulated, measured, std::abs(simulated - measured), "distance [m]", true, {}});
+}
+
 void addExperimentChecks(std::vector<Check>& checks, const RunResults& run,
                          const std::vector<MeasuredSeries>& experiments, const std::string& packing) {
     for (const auto& m : experiments) {
@@ -71,6 +104,7 @@ void addExperimentChecks(std::vector<Check>& checks, const RunResults& run,
             checks.push_back({fmt::format("profile_rms@{:g}", m.time),
                               fmt::format("h(x) of c = 0.5 against the free surface at {:g} s", m.time),
                               kNaN, kNaN, norms.rms, "rms [m]", true, {}});
+            addTopCheck(checks, m, *profile);
         }
     }
 }
