@@ -3,9 +3,9 @@
 # mapped onto 4 mm and run on to 0.1 s with collapse run. The mapped case
 # starts from the run's grains (cell volume weights: their volume kept to
 # 1e-7, the fields' written digits), resumes at 0.05 s and ends with H and
-# L within 3 % of the 5 mm run's;
-# a time the run did not write, another tank, or a directory already run,
-# is refused with the times or the tank named and nothing written.
+# L within 3 % of the 5 mm run's. A time the run did not write, another
+# tank, or a directory already run, is refused with the times or the tank
+# named and nothing written.
 # Usage: remap_test.sh <case2-loose spec> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/../lib.sh"

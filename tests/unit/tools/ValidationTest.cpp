@@ -105,7 +105,7 @@ TEST(Validation, PaperChecksAndNormsOnKnownNumbers) {
 TEST(Validation, TheTopIsCheckedWhereTheMeasuredSurfaceIsFlat) {
     const auto run = gc::readRunResults(syntheticRun("top-checks"));  // h(x) = 0.03 - 0.2 x at 0.66 s
     // Flat within 1 mm from the wall to x = 2 cm, then falling
-    const gc::MeasuredSeries flat{"dense.profile.0.66", gc::MeasuredSeries::Kind::Profile, "loose", 0.66, false,
+    const gc::MeasuredSeries flat{"loose.profile.0.66", gc::MeasuredSeries::Kind::Profile, "loose", 0.66, false,
                                   "", {{0.0, 0.031}, {0.01, 0.0305}, {0.02, 0.0302}, {0.05, 0.02}}};
     auto named = byName(gc::buildChecks(run, {flat}, {}, "loose"));
     const auto& top = named.at("top_height@0.66");
