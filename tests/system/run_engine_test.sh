@@ -12,7 +12,9 @@
 #     and reconstructs the written times (none when the run ended before its
 #     first write, which is done, not failed);
 #     one rank killed with kill -9 ends the run as failed at once (not
-#     hung), with the log tail, and --retry-failed resumes it;
+#     hung), with the log tail, and --retry-failed resumes it; a run
+#     stopped on 2 ranks, resumed serially and then on 2 ranks again
+#     resumes each time from its latest time;
 #  5. two drivers started together on one case never run two solvers.
 # Usage: run_engine_test.sh <case2-loose spec> <work dir>
 set -euo pipefail
@@ -91,6 +93,34 @@ done
 for column in 'H(c=0.5)' 'L(c=0.5)'; do
     check "2 ranks $column [m]" "$(diagnostics_column "$work/ranks2" "$column")" \
         near "$(diagnostics_column "$work/a" "$column"):0.01"
+done
+
+# Stopped on 2 ranks before its times were gathered, resumed serially, then
+# on 2 ranks again: each resumes from the latest time, wherever it lies
+generate_case "$1" "$work/switch" "${long[@]}"
+collapse run "$work/switch" --ranks 2 > "$work/switch1.out" 2>&1 &
+pid=$!
+for _ in $(seq 1 1200); do
+    [ -f "$work/switch/processor1/0.2/uniform/time" ] && break
+    sleep 0.1
+done
+kill -INT $pid
+wait $pid || true
+[ ! -e "$work/switch/0.2" ] || { echo "0.2 was gathered before the serial resume"; exit 1; }
+sed -i 's/^endTime .*/endTime         0.4;/' "$work/switch/system/controlDict"
+collapse run "$work/switch" > "$work/switch2.out" 2>&1 || { cat "$work/switch2.out"; exit 1; }
+first_time() {  # the first time step of the solver's last start in case $1
+    awk '/Starting time loop/ { n++; t = ""; next } t == "" && /^Time = / { t = $3; last[n] = t } END { print last[n] }' \
+        "$1/log.solver"
+}
+check "first time of the serial resume [s]" "$(first_time "$work/switch")" gt 0.2
+rm "$work/switch/run-state"   # done at 0.4 s: run on to 0.6 s
+sed -i 's/^endTime .*/endTime         0.6;/' "$work/switch/system/controlDict"
+collapse run "$work/switch" --ranks 2 > "$work/switch3.out" 2>&1 || { cat "$work/switch3.out"; exit 1; }
+check "first time of the 2-rank resume [s]" "$(first_time "$work/switch")" gt 0.4
+for column in 'H(c=0.5)' 'L(c=0.5)'; do
+    check "serial-parallel-serial $column [m]" "$(diagnostics_column "$work/switch" "$column")" \
+        near "$(diagnostics_column "$work/whole" "$column"):0.01"
 done
 
 # A multi-rank run that ends before its first write has nothing to

@@ -103,4 +103,32 @@ TEST_F(TimeDirectories, ATimeWrittenOnOneRankOnlyIsSetAside) {
     EXPECT_TRUE(fs::exists(dir_ / "processor0/0.2.torn"));
 }
 
+TEST_F(TimeDirectories, ARunResumesFromItsLatestTimeWhereverItLies) {
+    // Decomposed on 2 ranks and gathered up to 0.2 s
+    writeTimes(dir_, {"0.1", "0.2"});
+    writeTimes(dir_ / "processor0", {"0.1", "0.2"});
+    writeTimes(dir_ / "processor1", {"0.1", "0.2"});
+    EXPECT_FALSE(gc::newestInProcessors(dir_));
+    EXPECT_FALSE(gc::needsDecomposition(dir_, 2));
+    EXPECT_TRUE(gc::needsDecomposition(dir_, 3)) << "no processor2";
+
+    // The ranks went on to 0.3 s, not gathered: resumed on 2 ranks as it is,
+    // on other counts (or serially) after gathering
+    writeTimes(dir_ / "processor0", {"0.3"});
+    writeTimes(dir_ / "processor1", {"0.3"});
+    EXPECT_TRUE(gc::newestInProcessors(dir_));
+    EXPECT_FALSE(gc::needsDecomposition(dir_, 2));
+
+    // A serial run went on to 0.4 s in the case directory: decomposed again
+    writeTimes(dir_, {"0.3", "0.4"});
+    EXPECT_FALSE(gc::newestInProcessors(dir_));
+    EXPECT_TRUE(gc::needsDecomposition(dir_, 2));
+
+    // Never decomposed
+    fs::remove_all(dir_ / "processor0");
+    fs::remove_all(dir_ / "processor1");
+    EXPECT_FALSE(gc::newestInProcessors(dir_));
+    EXPECT_TRUE(gc::needsDecomposition(dir_, 2));
+}
+
 }  // namespace

@@ -74,14 +74,20 @@ private:
         return false;
     }
 
-    // blockMesh and setFields once; decomposePar once per rank count.
+    // blockMesh and setFields once; decomposePar once per rank count, and
+    // again when a serial run went on after the last decomposition. Before a
+    // serial run, or a new decomposition, the times that only the processor
+    // directories hold (a multi-rank run stopped before it was gathered) are
+    // reconstructed: the run resumes from its latest time wherever it is.
     bool mesh(const fs::path& c) {
         std::vector<std::vector<std::string>> steps;
         if (!fs::exists(c / "constant/polyMesh/owner")) {
             steps.push_back({"blockMesh"});
             if (fs::exists(c / "system/setFieldsDict")) steps.push_back({"setFields"});
         }
-        if (options_.ranks > 1 && !fs::exists(c / fmt::format("processor{}", options_.ranks - 1))) {
+        const bool decompose = options_.ranks > 1 && needsDecomposition(c, options_.ranks);
+        if ((options_.ranks <= 1 || decompose) && newestInProcessors(c)) steps.push_back(reconstructCommand());
+        if (decompose) {
             writeDecomposeParDict(c, options_.ranks);
             steps.push_back({"decomposePar", "-force"});
         }

@@ -130,6 +130,27 @@ std::vector<double> writtenTimes(const fs::path& root) {
 
 bool hasWrittenTimes(const fs::path& root) { return !writtenTimes(root).empty(); }
 
+namespace {
+
+double latestWritten(const fs::path& root) {
+    const auto times = writtenTimes(root);
+    return times.empty() ? 0.0 : times.back();
+}
+
+constexpr double kSameTime = 1e-12;  // [s]
+
+}  // namespace
+
+bool newestInProcessors(const fs::path& caseDir) {
+    return latestWritten(caseDir / "processor0") > latestWritten(caseDir) + kSameTime;
+}
+
+bool needsDecomposition(const fs::path& caseDir, int ranks) {
+    return !fs::is_directory(caseDir / fmt::format("processor{}", ranks - 1)) ||
+           fs::is_directory(caseDir / fmt::format("processor{}", ranks)) ||
+           latestWritten(caseDir) > latestWritten(caseDir / "processor0") + kSameTime;
+}
+
 bool isCompleteTime(const fs::path& timeDir, const fs::path& reference) {
     return !problemOf(timeDir, reference);
 }

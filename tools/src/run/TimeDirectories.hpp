@@ -25,6 +25,16 @@ std::vector<double> writtenTimes(const std::filesystem::path& root);
 // ended before its first write has none to reconstruct.
 bool hasWrittenTimes(const std::filesystem::path& root);
 
+// Whether the latest written time of a case lies only in its processor
+// directories: a multi-rank run stopped before its times were gathered.
+bool newestInProcessors(const std::filesystem::path& caseDir);
+
+// Whether a run on `ranks` MPI ranks must decompose the case first: it has
+// no processor directories for that many ranks, or more, or the case
+// directory holds a later time than they do (a serial run went on after a
+// multi-rank one), which the solver would not resume from.
+bool needsDecomposition(const std::filesystem::path& caseDir, int ranks);
+
 // Sets aside, from the latest down, every written time (not 0) of the case
 // that is incomplete in the case directory or in any processor directory:
 // renamed in each of them to <time>.torn (or .torn2, ...), never deleted.
