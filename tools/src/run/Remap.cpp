@@ -6,9 +6,7 @@
 #include "run/TimeDirectories.hpp"
 
 #include <fmt/format.h>
-
-#include <cmath>
-#include <system_error>
+#include <fmt/ranges.h>
 
 namespace gc {
 
@@ -19,9 +17,7 @@ namespace {
 constexpr const char* kRemapLog = "log.remap";
 
 std::string listOf(const std::vector<double>& times) {
-    std::string list;
-    for (const double t : times) list += fmt::format("{}{:g}", list.empty() ? "" : ", ", t);
-    return list.empty() ? "none" : list;
+    return times.empty() ? "none" : fmt::format("{:g}", fmt::join(times, ", "));
 }
 
 void runUtility(const std::vector<std::string>& command, const fs::path& out) {
@@ -43,33 +39,25 @@ void requireSameTank(const CaseSpec& spec, const fs::path& source) {
 }  // namespace
 
 std::string sourceTimeName(const fs::path& source, double time) {
-    std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(source, ec)) {
-        const std::string name = entry.path().filename().string();
-        std::size_t used = 0;
-        double t = 0;
-        try {
-            t = std::stod(name, &used);
-        } catch (const std::exception&) {
-            continue;
-        }
-        if (used != name.size() || std::abs(t - time) > 1e-9) continue;
-        if (!fs::exists(entry.path() / "c")) {
-            throw InputError(fmt::format("{}: no fields at t = {:g} in the case directory (a multi-rank run: "
-                                         "reconstructPar -time {} first)", source.string(), time, name));
-        }
-        return name;
+    const auto dir = timeDirectoryAt(source, time);
+    if (!dir) {
+        throw InputError(fmt::format("{}: no written time t = {:g}; it has: {}", source.string(), time,
+                                     listOf(writtenTimes(source))));
     }
-    throw InputError(fmt::format("{}: no written time t = {:g}; it has: {}", source.string(), time,
-                                 listOf(writtenTimes(source))));
+    const std::string name = dir->filename().string();
+    if (!fs::exists(*dir / "c")) {
+        throw InputError(fmt::format("{}: no fields at t = {:g} in the case directory (a multi-rank run: "
+                                     "reconstructPar -time {} first)", source.string(), time, name));
+    }
+    return name;
 }
 
 std::string remapCase(const CaseSpec& spec, const fs::path& source, double time, const fs::path& out) {
     requireSameTank(spec, source);
     const std::string name = sourceTimeName(source, time);
-    if (hasWrittenTimes(out)) {
+    if (const auto written = writtenTimes(out); !written.empty()) {
         throw InputError(fmt::format("{}: already holds written times ({}); remap into a new directory",
-                                     out.string(), listOf(writtenTimes(out))));
+                                     out.string(), listOf(written)));
     }
     writeCase(spec, out);
     runUtility({"blockMesh"}, out);

@@ -128,6 +128,13 @@ std::vector<double> writtenTimes(const fs::path& root) {
     return times;
 }
 
+std::optional<fs::path> timeDirectoryAt(const fs::path& root, double time) {
+    const auto times = timesOf(root);
+    const auto it = times.lower_bound(time - 1e-9);
+    if (it == times.end() || it->first > time + 1e-9) return std::nullopt;
+    return it->second;
+}
+
 bool hasWrittenTimes(const fs::path& root) { return !writtenTimes(root).empty(); }
 
 namespace {

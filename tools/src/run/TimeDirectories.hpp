@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ bool isCompleteTime(const std::filesystem::path& timeDir, const std::filesystem:
 // The written times of `root` (a case or a processor directory) besides 0,
 // ascending; none for a folder that does not exist.
 std::vector<double> writtenTimes(const std::filesystem::path& root);
+
+// The time directory of `root` at `time` (to 1e-9 s), if it has one.
+std::optional<std::filesystem::path> timeDirectoryAt(const std::filesystem::path& root, double time);
 
 // Whether `root` holds a written time besides 0: a multi-rank run that
 // ended before its first write has none to reconstruct.
