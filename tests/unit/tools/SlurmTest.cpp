@@ -12,6 +12,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -52,7 +53,9 @@ TEST(Slurm, BatchScriptIsOneArrayTaskPerCase) {
     EXPECT_FALSE(contains(script, "--partition"));
     EXPECT_FALSE(contains(script, "srun"));
     EXPECT_FALSE(contains(script, "decomposePar"));
-    EXPECT_FALSE(contains(script, "reconstructPar"));
+    // A run stopped on several ranks is gathered before it resumes serially
+    EXPECT_LT(script.find("then step reconstructPar -newTimes; fi\n"),
+              script.find("step '/opt/gc/bin/granularTwoPhaseFoam'\n"));
 }
 
 TEST(Slurm, BatchScriptCarriesTheClusterSettings) {
@@ -69,7 +72,7 @@ TEST(Slurm, BatchScriptCarriesTheClusterSettings) {
     EXPECT_TRUE(contains(script, "#SBATCH --partition=compute\n"));
     EXPECT_TRUE(contains(script, "#SBATCH --account=geo123\n"));
     EXPECT_TRUE(contains(script, "#SBATCH --time=04:00:00\n"));
-    EXPECT_TRUE(contains(script, "if [ ! -d processor3 ]; then step decomposePar -force; fi\n"));
+    EXPECT_TRUE(contains(script, "if [ ! -d processor3 ] || [ -d processor4 ] ||")) << script;
     EXPECT_TRUE(contains(script, "step srun '/opt/gc/bin/granularTwoPhaseFoam' -parallel\n"));
     EXPECT_TRUE(contains(script, "-parallel\nif find processor0 -mindepth 1 -maxdepth 1 -type d ! -name 0 "
                                  "! -name constant ! -name '*.torn*' | grep -q .; then step reconstructPar "
@@ -84,6 +87,53 @@ TEST(Slurm, BatchScriptIsValidBash) {
     gc::writeFileAtomically(file, gc::batchScript(twoCasePlan()));
     const auto r = gc::captureProcess({"bash", "-n", file.string()});
     EXPECT_EQ(r.exitCode, 0) << r.output;
+}
+
+// Runs array task 0 of a plan for `ranks` on a case holding the given time
+// directories, with blockMesh, srun and the OpenFOAM utilities replaced by
+// stubs that log their names: which steps the task took, in order.
+std::string stepsTaken(const std::string& name, int ranks, const std::vector<std::string>& timeDirs) {
+    const fs::path dir = fs::path(::testing::TempDir()) / "gc-slurm-steps" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir / "bin");
+    fs::create_directories(dir / "case/constant/polyMesh");
+    gc::writeFileAtomically(dir / "case/constant/polyMesh/owner", "");
+    for (const auto& t : timeDirs) fs::create_directories(dir / "case" / t);
+    for (const std::string tool : {"reconstructPar", "decomposePar", "solver"}) {
+        gc::writeFileAtomically(dir / "bin" / tool, "#!/bin/bash\necho " + tool + " >> steps\n");
+        fs::permissions(dir / "bin" / tool, fs::perms::owner_all);
+    }
+    gc::writeFileAtomically(dir / "bin/srun", "#!/bin/bash\n\"$@\"\n");
+    fs::permissions(dir / "bin/srun", fs::perms::owner_all);
+    gc::BatchPlan plan;
+    plan.cases = {dir / "case"};
+    plan.ranks = ranks;
+    plan.solver = (dir / "bin/solver").string();
+    plan.logDir = dir;
+    gc::writeFileAtomically(dir / "task.sh", gc::batchScript(plan));
+    const auto r = gc::captureProcess({"env", "SLURM_ARRAY_TASK_ID=0", "PATH=" + (dir / "bin").string() + ":/usr/bin:/bin",
+                                       "bash", (dir / "task.sh").string()});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    std::ifstream in(dir / "case/steps");
+    std::string steps, line;
+    while (std::getline(in, line)) steps += (steps.empty() ? "" : " ") + line;
+    return steps;
+}
+
+TEST(Slurm, TaskResumesFromTheLatestTimeOnAnyRankCount) {
+    EXPECT_EQ(stepsTaken("fresh", 2, {"0"}), "decomposePar solver");
+    EXPECT_EQ(stepsTaken("fresh-serial", 1, {"0"}), "solver");
+    // stopped on 2 ranks before its times were gathered
+    const std::vector<std::string> stopped{"0", "processor0/0", "processor0/0.2", "processor1/0",
+                                           "processor1/0.2"};
+    EXPECT_EQ(stepsTaken("resumed", 2, stopped), "solver reconstructPar");
+    EXPECT_EQ(stepsTaken("serially", 1, stopped), "reconstructPar solver");
+    // a serial stint after the decomposition: decomposed again, from it
+    EXPECT_EQ(stepsTaken("after-serial", 2, {"0", "0.2", "0.4", "processor0/0.2", "processor1/0.2"}),
+              "decomposePar solver reconstructPar");
+    // stopped on 3 ranks, resumed on 2: gathered, then decomposed again
+    EXPECT_EQ(stepsTaken("fewer-ranks", 2, {"0", "processor0/1e-01", "processor1/1e-01", "processor2/1e-01"}),
+              "reconstructPar decomposePar solver reconstructPar");
 }
 
 TEST(Slurm, ShellQuoteSurvivesBash) {

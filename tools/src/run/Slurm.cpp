@@ -57,15 +57,29 @@ if [ ! -f constant/polyMesh/owner ]; then
 fi
 )";
     const std::string solver = shellQuote(plan.solver);
+    const std::string gather = fmt::format("step {}", fmt::join(reconstructCommand(), " "));
+    // Decided when the task starts, not at submission, so that a requeued
+    // task never decomposes over the progress its first start made.
+    body += R"(latest() { ls -1 "$1" 2>/dev/null | grep -E '^[0-9.eE+-]+$' | sort -g | tail -n 1; }
+later() { awk -v a="${1:-0}" -v b="${2:-0}" 'BEGIN { exit !(a > b + 1e-12) }'; }
+)";
     if (plan.ranks > 1) {
-        body += fmt::format("if [ ! -d processor{} ]; then step decomposePar -force; fi\n",
-                            plan.ranks - 1);
+        // As the local engine: decompose once per rank count and again when a
+        // serial run went on after the last decomposition, gathering first
+        // the times only the processor directories hold.
+        body += fmt::format("if [ ! -d processor{} ] || [ -d processor{} ] || later \"$(latest .)\" "
+                            "\"$(latest processor0)\"; then\n",
+                            plan.ranks - 1, plan.ranks);
+        body += fmt::format("    if later \"$(latest processor0)\" \"$(latest .)\"; then {}; fi\n", gather);
+        body += "    step decomposePar -force\nfi\n";
         body += fmt::format("step srun {} -parallel\n", solver);
         // Nothing to reconstruct when the run ended before its first write
         body += fmt::format("if find processor0 -mindepth 1 -maxdepth 1 -type d ! -name 0 ! -name constant "
-                            "! -name '*.torn*' | grep -q .; then step {}; fi\n",
-                            fmt::join(reconstructCommand(), " "));
+                            "! -name '*.torn*' | grep -q .; then {}; fi\n",
+                            gather);
     } else {
+        // A run stopped on several ranks resumes serially from its latest time
+        body += fmt::format("if later \"$(latest processor0)\" \"$(latest .)\"; then {}; fi\n", gather);
         body += fmt::format("step {}\n", solver);
     }
     return body + "finish 0\n";

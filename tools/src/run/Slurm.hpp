@@ -26,8 +26,11 @@ struct BatchPlan {
 };
 
 // The bash batch script: #SBATCH lines, the user's set-up lines, then per
-// task: blockMesh and setFields once, decomposePar when ranks > 1, the
-// solver (through srun when ranks > 1), and the task's result file.
+// task: blockMesh and setFields once; when ranks > 1 decomposePar once per
+// rank count and again after a serial stint, and before a serial run or a
+// new decomposition reconstructPar of the times only the processor
+// directories hold (as the local engine); the solver (through srun when
+// ranks > 1), and the task's result file.
 std::string batchScript(const BatchPlan& plan);
 
 // The job id in `sbatch --parsable` output ("1234" or "1234;cluster").

@@ -156,9 +156,8 @@ private:
         for (const auto& c : cases) {
             fs::remove(c / kTaskResult);
             for (const auto& line : setAsideTornTimes(c)) say(fmt::format("{}: {}", name(c), line));
-            if (options_.ranks > 1 && !fs::exists(c / fmt::format("processor{}", options_.ranks - 1))) {
-                writeDecomposeParDict(c, options_.ranks);
-            }
+            // The task decides whether to decompose; the dictionary must be this rank count's
+            if (options_.ranks > 1) writeDecomposeParDict(c, options_.ranks);
         }
         const fs::path script = plan.logDir / fmt::format("collapse-{}.sh", std::time(nullptr));
         writeFileAtomically(script, batchScript(plan));
