@@ -147,3 +147,27 @@ check_study_page_and_rerun() {
     done
     cmp -s "$page" "$page.first" || { diff "$page.first" "$page"; return 1; }
 }
+
+# A case stopped on 2 ranks at 0.2 s before its times were gathered is
+# resumed serially to 0.4 s and then on 2 ranks to 0.6 s: each start must
+# begin after the latest time, and H and L end as the uninterrupted run's.
+# Usage: check_rank_switch_resume CASE WHOLE collapse-run-args...
+check_rank_switch_resume() {
+    local dir=$1 whole=$2; shift 2
+    first_time() {  # the first time step of the solver's last start
+        awk '/Starting time loop/ { n++; t = ""; next } t == "" && /^Time = / { t = $3; last[n] = t }
+             END { print last[n] }' "$dir/log.solver"
+    }
+    [ ! -e "$dir/0.2" ] || { echo "0.2 was gathered before the serial resume"; return 1; }
+    sed -i 's/^endTime .*/endTime         0.4;/' "$dir/system/controlDict"
+    collapse run "$dir" "$@" --retry-failed > "$dir.serial.out" 2>&1 || { cat "$dir.serial.out"; return 1; }
+    check "first time of the serial resume [s]" "$(first_time)" gt 0.2
+    rm "$dir/run-state"   # done at 0.4 s: run on to 0.6 s
+    sed -i 's/^endTime .*/endTime         0.6;/' "$dir/system/controlDict"
+    collapse run "$dir" "$@" --ranks 2 > "$dir.ranks2.out" 2>&1 || { cat "$dir.ranks2.out"; return 1; }
+    check "first time of the 2-rank resume [s]" "$(first_time)" gt 0.4
+    for column in 'H(c=0.5)' 'L(c=0.5)'; do
+        check "serial-parallel-serial $column [m]" "$(diagnostics_column "$dir" "$column")" \
+            near "$(diagnostics_column "$whole" "$column"):0.01"
+    done
+}

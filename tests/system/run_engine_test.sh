@@ -106,22 +106,7 @@ for _ in $(seq 1 1200); do
 done
 kill -INT $pid
 wait $pid || true
-[ ! -e "$work/switch/0.2" ] || { echo "0.2 was gathered before the serial resume"; exit 1; }
-sed -i 's/^endTime .*/endTime         0.4;/' "$work/switch/system/controlDict"
-collapse run "$work/switch" > "$work/switch2.out" 2>&1 || { cat "$work/switch2.out"; exit 1; }
-first_time() {  # the first time step of the solver's last start in case $1
-    awk '/Starting time loop/ { n++; t = ""; next } t == "" && /^Time = / { t = $3; last[n] = t } END { print last[n] }' \
-        "$1/log.solver"
-}
-check "first time of the serial resume [s]" "$(first_time "$work/switch")" gt 0.2
-rm "$work/switch/run-state"   # done at 0.4 s: run on to 0.6 s
-sed -i 's/^endTime .*/endTime         0.6;/' "$work/switch/system/controlDict"
-collapse run "$work/switch" --ranks 2 > "$work/switch3.out" 2>&1 || { cat "$work/switch3.out"; exit 1; }
-check "first time of the 2-rank resume [s]" "$(first_time "$work/switch")" gt 0.4
-for column in 'H(c=0.5)' 'L(c=0.5)'; do
-    check "serial-parallel-serial $column [m]" "$(diagnostics_column "$work/switch" "$column")" \
-        near "$(diagnostics_column "$work/whole" "$column"):0.01"
-done
+check_rank_switch_resume "$work/switch" "$work/whole"
 
 # A multi-rank run that ends before its first write has nothing to
 # reconstruct, and is done
