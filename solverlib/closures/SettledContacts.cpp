@@ -17,6 +17,9 @@ void validate(const SettledContactParameters& s, const ModelParameters& p) {
     if (!(s.dilationStrain >= 0.0)) {
         throw ParameterError("dilation_strain", s.dilationStrain, ">= 0 (0: off)");
     }
+    if (!(s.restShearFactor > 0.0)) {
+        throw ParameterError("rest_shear_factor", s.restShearFactor, "> 0");
+    }
 }
 
 double restShearRate(double ws, double n, double c, double d) {
@@ -25,7 +28,7 @@ double restShearRate(double ws, double n, double c, double d) {
 
 double contactOnset(double previous, double c, double D, double Drest,
                     const SettledContactParameters& s, const ModelParameters& p) {
-    if (D >= Drest || c < s.cSettled) return p.c0;
+    if (D >= s.restShearFactor * Drest || c < s.cSettled) return p.c0;
     return std::min(previous, c);
 }
 

@@ -32,9 +32,14 @@ struct SettledContactParameters {
     // Shear strain over which a packing prepared above c_o loses the onset
     // it was prepared with (shear dilation); 0: off, Eq. (13)'s c_o throughout
     double dilationStrain = 0.0;
+    // Grains sheared more slowly than this multiple of the rest shear rate
+    // w(c)/d keep their contacts: 1, hindered settling over one grain; about
+    // (1 - c)^-n, 25-40 at c = 0.5-0.55, a lone grain's settling over one
+    double restShearFactor = 1.0;
 };
 
-// Throws ParameterError unless 0 < cSettled < c_o and dilationStrain >= 0.
+// Throws ParameterError unless 0 < cSettled < c_o, dilationStrain >= 0 and
+// restShearFactor > 0.
 void validate(const SettledContactParameters& s, const ModelParameters& p);
 
 // The shear rate below which grains at c are at rest: w_s (1 - c)^n / d
@@ -43,7 +48,8 @@ double restShearRate(double ws, double n, double c, double d);
 
 // The onset c* of a cell's contacts after one update, from its previous
 // onset, its concentration c and its shear rate D against the rest shear
-// rate Drest: c_o while sheared or looser than cSettled; at rest, the
+// rate Drest times restShearFactor: c_o while sheared faster or looser
+// than cSettled; at rest, the
 // lower of the previous onset and c (grains keep the contacts they
 // settled with and gain pressure as they compact).
 double contactOnset(double previous, double c, double D, double Drest,

@@ -275,6 +275,20 @@ TEST(GranularRheology, FilmFrictionSwitchedOffLeavesEq17AsWrittenBelowCo) {
     }
 }
 
+namespace {
+
+// The bed's three rows at c = rows, in simple shear u_s = (shear y, 0, 0),
+// under the load of their grains at rest
+void correctInShear(Foam::granularRheology& rheology, const double (&rows)[3], double shear) {
+    Foam::fvMesh& mesh = bedMesh();
+    BedFields f = bedFields(mesh, rows, Foam::Zero);
+    forAll(f.Us, celli) { f.Us[celli] = Foam::vector(shear * mesh.C()[celli].y(), 0, 0); }
+    f.Us.correctBoundaryConditions();
+    rheology.correct(f.c, f.Us, restingLoad(mesh, rows, cl::Material{}));
+}
+
+}  // namespace
+
 TEST(GranularRheology, SettledGrainsGainContactPressureAsTheyCompactAndLoseItUnderShear) {
     Foam::fvMesh& mesh = bedMesh();
     const cl::Material material;
@@ -282,24 +296,17 @@ TEST(GranularRheology, SettledGrainsGainContactPressureAsTheyCompactAndLoseItUnd
     const char* on = "settledContacts { active yes; c_settled 0.5; }";
     Foam::granularRheology settled(mesh, dictionaryFrom(on), material, gravity(material));
     Foam::granularRheology paper(mesh, dictionaryFrom(""), material, gravity(material));
-    const auto correctAt = [&](Foam::granularRheology& rheology, const double (&rows)[3],
-                               double shear) {
-        BedFields f = bedFields(mesh, rows, Foam::Zero);
-        forAll(f.Us, celli) { f.Us[celli] = Foam::vector(shear * mesh.C()[celli].y(), 0, 0); }
-        f.Us.correctBoundaryConditions();
-        rheology.correct(f.c, f.Us, restingLoad(mesh, rows, material));
-    };
 
     // At rest, below c_o: the bottom rows settle at 0.52, the top one is too loose
     constexpr double kSettling[] = {0.52, 0.52, 0.45};
-    correctAt(settled, kSettling, 0);
+    correctInShear(settled, kSettling, 0);
     const Foam::volScalarField& pse = settled.pse();
     forAll(pse, celli) { EXPECT_EQ(pse[celli], 0) << "cell " << celli; }
 
     // Compacted by 0.003 at rest: the pressure Eq. (13) gives 0.003 above c_o
     constexpr double kCompacted[] = {0.523, 0.52, 0.45};
-    correctAt(settled, kCompacted, 0);
-    correctAt(paper, kCompacted, 0);
+    correctInShear(settled, kCompacted, 0);
+    correctInShear(paper, kCompacted, 0);
     const double expected = cl::elasticPressure(0.553, params);
     ASSERT_GT(expected, 10.0);
     for (int celli = 0; celli < 3; ++celli) {
@@ -310,6 +317,28 @@ TEST(GranularRheology, SettledGrainsGainContactPressureAsTheyCompactAndLoseItUnd
     }
 
     // Sheared at 10 1/s (D = 5 1/s, above w(c)/d ~ 0.5 1/s): contacts broken
-    correctAt(settled, kCompacted, 10);
+    correctInShear(settled, kCompacted, 10);
     forAll(pse, celli) { EXPECT_EQ(pse[celli], 0) << "sheared, cell " << celli; }
+}
+
+TEST(GranularRheology, RestShearFactorKeepsTheContactsOfSlowlyShearedGrains) {
+    Foam::fvMesh& mesh = bedMesh();
+    const cl::Material material;
+    const char* strict = "settledContacts { active yes; c_settled 0.5; }";
+    const char* tolerant = "settledContacts { active yes; c_settled 0.5; rest_shear_factor 30; }";
+    Foam::granularRheology byDefault(mesh, dictionaryFrom(strict), material, gravity(material));
+    Foam::granularRheology factor30(mesh, dictionaryFrom(tolerant), material, gravity(material));
+    // Sheared at 2 1/s (D = 1 1/s): twice w(c)/d at c = 0.52 (0.48 1/s), a
+    // fifteenth of 30 times it. Settled at 0.52, then compacted by 0.003
+    constexpr double kSettling[] = {0.52, 0.52, 0.45};
+    constexpr double kCompacted[] = {0.523, 0.52, 0.45};
+    for (auto* rheology : {&byDefault, &factor30}) {
+        correctInShear(*rheology, kSettling, 2);
+        correctInShear(*rheology, kCompacted, 2);
+    }
+    const double expected = cl::elasticPressure(0.553, cl::ModelParameters{});
+    for (int celli = 0; celli < 3; ++celli) {
+        EXPECT_EQ(byDefault.pse()[celli], 0) << "contacts broken, cell " << celli;
+        EXPECT_NEAR(factor30.pse()[celli], expected, 1e-9 * expected) << "contacts kept, cell " << celli;
+    }
 }

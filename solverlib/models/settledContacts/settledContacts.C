@@ -20,6 +20,8 @@ gc::closures::SettledContactParameters readCoeffs(const Foam::dictionary& dict)
     coeffs.cSettled = dict.lookupOrDefault<Foam::scalar>("c_settled", coeffs.cSettled);
     coeffs.dilationStrain =
         dict.lookupOrDefault<Foam::scalar>("dilation_strain", coeffs.dilationStrain);
+    coeffs.restShearFactor =
+        dict.lookupOrDefault<Foam::scalar>("rest_shear_factor", coeffs.restShearFactor);
     return coeffs;
 }
 
@@ -61,7 +63,8 @@ Foam::settledContacts::settledContacts
     {
         granularProperties::validateIn(optionDict(dict), coeffs_, params_);
         Info<< "Settled contacts: on, c_settled " << coeffs_.cSettled
-            << ", dilation_strain " << coeffs_.dilationStrain << endl;
+            << ", dilation_strain " << coeffs_.dilationStrain
+            << ", rest_shear_factor " << coeffs_.restShearFactor << endl;
     }
 }
 

@@ -8,11 +8,12 @@ Description
     The concentration c* at which each cell's grains came to rest, the onset
     of their contact law (docs/physics.md, "Settled contacts"; an option, not
     part of the paper's model). Eq. (13) gives grains no contact pressure
-    below c_o; with the option on, grains at rest (D < w(c)/d, w the
-    hindered settling of Eq. (19)) at c_settled <= c < c_o keep the c they
-    settled at as c*, and granularRheology evaluates Eq. (13) from there,
-    p_se(c + c_o - c*). A shear faster than w(c)/d breaks the contacts (c*
-    back to c_o). Off, c* is c_o everywhere and Eq. (13) is the paper's.
+    below c_o; with the option on, grains at rest (D < F w(c)/d, w the
+    hindered settling of Eq. (19), F = rest_shear_factor) at c_settled <= c
+    < c_o keep the c they settled at as c*, and granularRheology evaluates
+    Eq. (13) from there, p_se(c + c_o - c*). A faster shear breaks the
+    contacts (c* back to c_o). Off, c* is c_o everywhere and Eq. (13) is
+    the paper's.
 
     With dilation_strain > 0, a packing prepared above c_o starts from the
     c* written into 0/cContactOnset by `collapse generate` (its contacts
@@ -30,6 +31,7 @@ Usage
         active      yes;
         c_settled   0.5;    // the loosest c at which grains at rest touch
         dilation_strain 0.3; // optional, 0 (off) by default
+        rest_shear_factor 30; // optional, 1 by default
     }
     \endverbatim
 

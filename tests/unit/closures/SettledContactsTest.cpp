@@ -60,6 +60,22 @@ TEST(SettledContacts, OnsetLocksAtRestAndBreaksUnderShear) {
     EXPECT_EQ(cl::contactOnset(c0, 0.58, 0.0, 0.5, kDefaults, kTable1), c0);
 }
 
+TEST(SettledContacts, RestShearFactorScalesTheShearThatBreaksContacts) {
+    cl::SettledContactParameters s;
+    s.restShearFactor = 30;
+    // Sheared at 0.6/s against a rest rate of 0.5/s: broken by default, kept
+    // below 30 times that, broken again above it
+    EXPECT_EQ(cl::contactOnset(0.52, 0.525, 0.6, 0.5, kDefaults, kTable1), kTable1.c0);
+    EXPECT_EQ(cl::contactOnset(0.52, 0.525, 0.6, 0.5, s, kTable1), 0.52);
+    EXPECT_EQ(cl::contactOnset(0.52, 0.525, 14.9, 0.5, s, kTable1), 0.52);
+    EXPECT_EQ(cl::contactOnset(0.52, 0.525, 15.0, 0.5, s, kTable1), kTable1.c0);
+    // Looser than c_settled: no contacts whatever the factor
+    EXPECT_EQ(cl::contactOnset(kTable1.c0, 0.45, 0.0, 0.5, s, kTable1), kTable1.c0);
+    EXPECT_NO_THROW(cl::validate(s, kTable1));
+    s.restShearFactor = 0;
+    EXPECT_THROW(cl::validate(s, kTable1), cl::ParameterError);
+}
+
 TEST(SettledContacts, ValidatesTheLoosestSettledConcentration) {
     EXPECT_NO_THROW(cl::validate(kDefaults, kTable1));
     EXPECT_THROW(cl::validate(cl::SettledContactParameters{0.55}, kTable1), cl::ParameterError);

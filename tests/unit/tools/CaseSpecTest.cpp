@@ -95,6 +95,10 @@ TEST(CaseSpec, OutOfRangeValuesNameKeyAndRange) {
     EXPECT_NE(errorOf(loose, {"c_settled=0.6"}).find("settled_contacts.c_settled = 0.6 is out of range"),
               std::string::npos)
         << errorOf(loose, {"c_settled=0.6"});
+    EXPECT_NE(errorOf(loose, {"rest_shear_factor=0"})
+                  .find("settled_contacts.rest_shear_factor = 0 is out of range: allowed > 0"),
+              std::string::npos)
+        << errorOf(loose, {"rest_shear_factor=0"});
     EXPECT_NE(errorOf(loose, {"tau_p.model=stokes"}).find("valid models are rz, engelund, new, c1"),
               std::string::npos);
     EXPECT_NE(errorOf(loose, {"bed=0.5"}).find("probes.bed = 0.5 is out of range"), std::string::npos);
@@ -245,6 +249,14 @@ TEST(CaseWriter, StaticPileCarriesItsWeightCellByCell) {
     const auto column = gc::caseFiles(gc::readCaseSpec(kCases / "case1-dry.ini", {}));
     EXPECT_NE(column.at("0/c").find("internalField   uniform 0;"), std::string::npos);
     EXPECT_NE(column.at("system/setFieldsDict").find("boxToCell"), std::string::npos);
+}
+
+TEST(CaseWriter, WritesTheRestShearFactorOfSettledContacts) {
+    const auto dense = kCases / "case3-dense.ini";
+    const auto byDefault = gc::caseFiles(gc::readCaseSpec(dense, {}));
+    EXPECT_NE(byDefault.at("constant/granularProperties").find("rest_shear_factor 1;"), std::string::npos);
+    const auto files = gc::caseFiles(gc::readCaseSpec(dense, {"settled_contacts.active=1", "rest_shear_factor=30"}));
+    EXPECT_NE(files.at("constant/granularProperties").find("rest_shear_factor 30;"), std::string::npos);
 }
 
 TEST(CaseWriter, ShearDilationStartsTheColumnFromItsPreparedContacts) {

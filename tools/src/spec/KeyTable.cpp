@@ -173,6 +173,10 @@ const std::vector<NumericKey> kNumericKeys = {
          "shear strain over which a column loses the contacts it was prepared with (shear dilation, not the "
          "paper's model; the case starts from them, 0/cContactOnset); 0: off",
          "granularProperties: dilation_strain"},
+        {"settled_contacts.rest_shear_factor", GC_FIELD(settledContacts.coeffs.restShearFactor), kClosures, R,
+         "multiple of the rest shear rate w(c)/d below which grains keep their contacts (1: hindered settling "
+         "over one grain)",
+         "granularProperties: rest_shear_factor"},
         {"film_friction.active", GC_FIELD(filmFriction.active), {}, Kind::Switch,
          "1: grains resting in cells below c_o carry the Coulomb friction of their load (Eq. (17) at a free "
          "surface); 0: none below c_o, Eqs. (13)-(17) on the cell averages as written",
