@@ -49,9 +49,8 @@ double restShearRate(double ws, double n, double c, double d);
 // The onset c* of a cell's contacts after one update, from its previous
 // onset, its concentration c and its shear rate D against the rest shear
 // rate Drest times restShearFactor: c_o while sheared faster or looser
-// than cSettled; at rest, the
-// lower of the previous onset and c (grains keep the contacts they
-// settled with and gain pressure as they compact).
+// than cSettled; at rest, the lower of the previous onset and c (grains
+// keep the contacts they settled with and gain pressure as they compact).
 double contactOnset(double previous, double c, double D, double Drest,
                     const SettledContactParameters& s, const ModelParameters& p);
 

@@ -95,6 +95,16 @@ Foam::volVectorField restingLoad(Foam::fvMesh& mesh, const double (&rowC)[3],
     return f;
 }
 
+// The bed's three rows at c = rows, in simple shear u_s = (shear y, 0, 0),
+// under the load of their grains at rest
+void correctInShear(Foam::granularRheology& rheology, const double (&rows)[3], double shear) {
+    Foam::fvMesh& mesh = bedMesh();
+    BedFields f = bedFields(mesh, rows, Foam::Zero);
+    forAll(f.Us, celli) { f.Us[celli] = Foam::vector(shear * mesh.C()[celli].y(), 0, 0); }
+    f.Us.correctBoundaryConditions();
+    rheology.correct(f.c, f.Us, restingLoad(mesh, rows, cl::Material{}));
+}
+
 }  // namespace
 
 TEST(GranularRheology, BedViscosityIsEq17AtTheWallFace) {
@@ -274,20 +284,6 @@ TEST(GranularRheology, FilmFrictionSwitchedOffLeavesEq17AsWrittenBelowCo) {
         EXPECT_EQ(paper.pse()[celli], withFilms.pse()[celli]) << "cell " << celli;
     }
 }
-
-namespace {
-
-// The bed's three rows at c = rows, in simple shear u_s = (shear y, 0, 0),
-// under the load of their grains at rest
-void correctInShear(Foam::granularRheology& rheology, const double (&rows)[3], double shear) {
-    Foam::fvMesh& mesh = bedMesh();
-    BedFields f = bedFields(mesh, rows, Foam::Zero);
-    forAll(f.Us, celli) { f.Us[celli] = Foam::vector(shear * mesh.C()[celli].y(), 0, 0); }
-    f.Us.correctBoundaryConditions();
-    rheology.correct(f.c, f.Us, restingLoad(mesh, rows, cl::Material{}));
-}
-
-}  // namespace
 
 TEST(GranularRheology, SettledGrainsGainContactPressureAsTheyCompactAndLoseItUnderShear) {
     Foam::fvMesh& mesh = bedMesh();
