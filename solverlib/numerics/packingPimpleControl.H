@@ -14,8 +14,8 @@ Description
     compacts by a sizeable part of maxDeltaC in a step (the dense column's
     start: with one iteration its top row is pushed to c = 0.584), not
     once it creeps (docs/numerics.md, "Outer correctors"). A step is quiet
-    when the largest change of c over the step before it, where c > c_o
-    (denseConcentrationChange.H), is below quietDeltaC; the first step of
+    when the largest change of c over the step before it, where grains
+    touch (packingChange.H), is below quietDeltaC; the first step of
     a run, or of a restart, is never quiet.
 
 Usage
@@ -59,7 +59,7 @@ class packingPimpleControl
         //- Outer iterations of a quiet step
         label nQuietCorr_;
 
-        //- Largest change of c over a step, where c > c_o, of a quiet step
+        //- Largest change of c over a step, where grains touch, of a quiet step
         scalar quietDeltaC_;
 
         //- The time index at which the run (or restart) began

@@ -10,7 +10,7 @@ endforeach()
 
 add_executable(openfoam_tests ParticleResponseTimeTest.cpp GranularPropertiesTest.cpp
     GranularRheologyTest.cpp ComponentSolveTest.cpp FluxMemoryTest.cpp PackingCompressionTest.cpp
-    PackingPimpleControlTest.cpp
+    PackingPimpleControlTest.cpp PackingChangeTest.cpp
     OpenFOAMTestMain.cpp)
 target_link_libraries(openfoam_tests PRIVATE granularCollapseModels granularCollapseNumerics GTest::gtest)
 target_compile_definitions(openfoam_tests PRIVATE GC_TEST_CASES="${GC_TEST_CASES}")

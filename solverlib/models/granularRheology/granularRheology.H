@@ -210,6 +210,10 @@ public:
         const volScalarField& cPsePrime() const { return cPsePrime_; }
         const volScalarField& nus() const { return nus_; }
 
+        //- c* of each cell: where its contact law sets in (c_o unless the
+        //- settled-contacts option keeps another)
+        const volScalarField& contactOnset() const { return contacts_.onset(); }
+
         //- c rho_s nu_sv [kg/m/s] on the faces under each cell and on the
         //- no-slip walls, with the load L of grainFilm as c p_s and the
         //- face's shear rate; zero on the faces along gravity and on the

@@ -51,6 +51,7 @@ Usage
 #include "componentSolve.H"
 #include "fluxMemory.H"
 #include "packingCompression.H"
+#include "packingChange.H"
 
 #include <cmath>
 

@@ -42,7 +42,7 @@ struct CaseSpec {
         double diagnosticsInterval = 0.01;
         double maxCo = 0.1;
         double maxCoDense = 0.1;
-        double maxDeltaC = 5e-4;  // largest change of c in a step where c > c_o
+        double maxDeltaC = 5e-4;  // largest change of c in a step where grains touch
         double maxDeltaT = 1e-3;
         double minDeltaT = 1e-8;
         int outerCorrectors = 3;
