@@ -26,6 +26,10 @@ double restShearRate(double ws, double n, double c, double d) {
     return hinderedVelocity(ws, c, n) / d;  // Eq. (19) over one grain
 }
 
+double restMotionRate(double D, double speed, double d, const SettledContactParameters& s) {
+    return s.restBySpeed ? std::max(D, speed / d) : D;
+}
+
 double contactOnset(double previous, double c, double D, double Drest,
                     const SettledContactParameters& s, const ModelParameters& p) {
     if (D >= s.restShearFactor * Drest || c < s.cSettled) return p.c0;
@@ -34,6 +38,10 @@ double contactOnset(double previous, double c, double D, double Drest,
 
 double preparedOnset(double c, double load, const ModelParameters& p) {
     return c - (elasticConcentration(load, p) - p.c0);  // Eq. (13) carries the load at c
+}
+
+bool dilatantPacking(double c, double bedLoad, const ModelParameters& p) {
+    return elasticPressure(c, p) > bedLoad;
 }
 
 double shearedOnset(double previous, double c, double strain,

@@ -36,6 +36,10 @@ struct SettledContactParameters {
     // w(c)/d keep their contacts: 1, hindered settling over one grain; about
     // (1 - c)^-n, 25-40 at c = 0.5-0.55, a lone grain's settling over one
     double restShearFactor = 1.0;
+    // Whether grains moving over the bed faster than restShearFactor w(c)
+    // are not at rest either, however little they are sheared (a block
+    // sliding on a sheared base); false: the shear alone decides
+    bool restBySpeed = false;
 };
 
 // Throws ParameterError unless 0 < cSettled < c_o, dilationStrain >= 0 and
@@ -46,9 +50,14 @@ void validate(const SettledContactParameters& s, const ModelParameters& p);
 // (Eq. (19)) [1/s].
 double restShearRate(double ws, double n, double c, double d);
 
+// The rate at which grains at shear rate D and speed |U_s| move by one
+// diameter d: D, or with restBySpeed the larger of D and |U_s|/d, the same
+// measure for motion relative to their neighbours and to the bed [1/s].
+double restMotionRate(double D, double speed, double d, const SettledContactParameters& s);
+
 // The onset c* of a cell's contacts after one update, from its previous
-// onset, its concentration c and its shear rate D against the rest shear
-// rate Drest times restShearFactor: c_o while sheared faster or looser
+// onset, its concentration c and its motion rate D (restMotionRate)
+// against the rest shear rate Drest times restShearFactor: c_o while sheared faster or looser
 // than cSettled; at rest, the lower of the previous onset and c (grains
 // keep the contacts they settled with and gain pressure as they compact).
 double contactOnset(double previous, double c, double D, double Drest,
@@ -61,6 +70,13 @@ double contactOnset(double previous, double c, double D, double Drest,
 // and a loose one carries only part of its weight (Case 2's 0.553: 90 of
 // 380 Pa at the bed); a loose one's onset is below c_o.
 double preparedOnset(double c, double load, const ModelParameters& p);
+
+// Whether a packing prepared at c dilates when sheared: whether it is
+// denser than Eq. (13) needs to carry the load at its bed [Pa] (Case 3's
+// 0.58: 2.6e5 Pa against 356). A looser one (Case 2's 0.553: 90 Pa against
+// 380) contracts when sheared and has no prepared contacts to lose: it
+// starts from c_o, as in the paper's model.
+bool dilatantPacking(double c, double bedLoad, const ModelParameters& p);
 
 // The onset of a packing above c_o after a shear strain D dt: it follows c
 // down as the packing dilates, and relaxes towards c_o over the strain

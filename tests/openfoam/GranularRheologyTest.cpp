@@ -97,12 +97,23 @@ Foam::volVectorField restingLoad(Foam::fvMesh& mesh, const double (&rowC)[3],
 
 // The bed's three rows at c = rows, in simple shear u_s = (shear y, 0, 0),
 // under the load of their grains at rest
-void correctInShear(Foam::granularRheology& rheology, const double (&rows)[3], double shear) {
+// Corrected with the solid at velocity(x) at each cell centre x
+template <class Velocity>
+void correctMoving(Foam::granularRheology& rheology, const double (&rows)[3], Velocity velocity) {
     Foam::fvMesh& mesh = bedMesh();
     BedFields f = bedFields(mesh, rows, Foam::Zero);
-    forAll(f.Us, celli) { f.Us[celli] = Foam::vector(shear * mesh.C()[celli].y(), 0, 0); }
+    forAll(f.Us, celli) { f.Us[celli] = velocity(mesh.C()[celli]); }
     f.Us.correctBoundaryConditions();
     rheology.correct(f.c, f.Us, restingLoad(mesh, rows, cl::Material{}));
+}
+
+void correctInShear(Foam::granularRheology& rheology, const double (&rows)[3], double shear) {
+    correctMoving(rheology, rows, [shear](const Foam::vector& x) { return Foam::vector(shear * x.y(), 0, 0); });
+}
+
+// Corrected with the grains sliding over the bed as a block at speed [m/s]
+void correctSliding(Foam::granularRheology& rheology, const double (&rows)[3], double speed) {
+    correctMoving(rheology, rows, [speed](const Foam::vector&) { return Foam::vector(speed, 0, 0); });
 }
 
 }  // namespace
@@ -336,5 +347,34 @@ TEST(GranularRheology, RestShearFactorKeepsTheContactsOfSlowlyShearedGrains) {
     for (int celli = 0; celli < 3; ++celli) {
         EXPECT_EQ(byDefault.pse()[celli], 0) << "contacts broken, cell " << celli;
         EXPECT_NEAR(factor30.pse()[celli], expected, 1e-9 * expected) << "contacts kept, cell " << celli;
+    }
+}
+
+TEST(GranularRheology, RestSpeedBreaksTheContactsOfASlidingBlock) {
+    Foam::fvMesh& mesh = bedMesh();
+    const cl::Material material;
+    const char* shearOnly = "settledContacts { active yes; rest_shear_factor 30; }";
+    const char* bySpeed = "settledContacts { active yes; rest_shear_factor 30; rest_speed yes; }";
+    Foam::granularRheology sheared(mesh, dictionaryFrom(shearOnly), material, gravity(material));
+    Foam::granularRheology moving(mesh, dictionaryFrom(bySpeed), material, gravity(material));
+    // Settled at 0.52 and compacted by 0.003 while the rows slide at
+    // 1 cm/s, a grain in 1/44 s where 30 w(c)/d is 14 1/s; above the bottom
+    // row nothing shears them
+    constexpr double kSettling[] = {0.52, 0.52, 0.45};
+    constexpr double kCompacted[] = {0.523, 0.523, 0.45};
+    for (auto* rheology : {&sheared, &moving}) {
+        correctSliding(*rheology, kSettling, 0.01);
+        correctSliding(*rheology, kCompacted, 0.01);
+    }
+    const double expected = cl::elasticPressure(0.553, cl::ModelParameters{});
+    for (int celli = 3; celli < 6; ++celli) {
+        EXPECT_NEAR(sheared.pse()[celli], expected, 1e-9 * expected) << "unsheared: at rest, cell " << celli;
+        EXPECT_EQ(moving.pse()[celli], 0) << "sliding: moving, cell " << celli;
+    }
+    // Creeping at 1 mm/s (4.4 1/s) they keep their contacts
+    correctSliding(moving, kSettling, 0.001);
+    correctSliding(moving, kCompacted, 0.001);
+    for (int celli = 3; celli < 6; ++celli) {
+        EXPECT_NEAR(moving.pse()[celli], expected, 1e-9 * expected) << "creeping, cell " << celli;
     }
 }

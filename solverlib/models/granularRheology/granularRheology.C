@@ -97,7 +97,7 @@ void Foam::granularRheology::correct
         sqrt(0.5*magSqr(symm(fvc::grad(Us)))
       + dimensionedScalar("DSmall2", dimless/sqr(dimTime), sqr(regularisation_.DSmall)))
     );
-    contacts_.correct(c, D);
+    contacts_.correct(c, D, Us);
     const volScalarField& onset = contacts_.onset();
     forAll(c, i)
     {

@@ -22,6 +22,7 @@ gc::closures::SettledContactParameters readCoeffs(const Foam::dictionary& dict)
         dict.lookupOrDefault<Foam::scalar>("dilation_strain", coeffs.dilationStrain);
     coeffs.restShearFactor =
         dict.lookupOrDefault<Foam::scalar>("rest_shear_factor", coeffs.restShearFactor);
+    coeffs.restBySpeed = dict.lookupOrDefault<bool>("rest_speed", coeffs.restBySpeed);
     return coeffs;
 }
 
@@ -64,14 +65,20 @@ Foam::settledContacts::settledContacts
         granularProperties::validateIn(optionDict(dict), coeffs_, params_);
         Info<< "Settled contacts: on, c_settled " << coeffs_.cSettled
             << ", dilation_strain " << coeffs_.dilationStrain
-            << ", rest_shear_factor " << coeffs_.restShearFactor << endl;
+            << ", rest_shear_factor " << coeffs_.restShearFactor
+            << ", rest_speed " << coeffs_.restBySpeed << endl;
     }
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::settledContacts::correct(const volScalarField& c, const scalarField& D)
+void Foam::settledContacts::correct
+(
+    const volScalarField& c,
+    const scalarField& D,
+    const volVectorField& Us
+)
 {
     if (!active_)
     {
@@ -93,7 +100,8 @@ void Foam::settledContacts::correct(const volScalarField& c, const scalarField& 
             continue;
         }
         const scalar Drest = gc::closures::restShearRate(ws_, n_, ci, d_);
-        onset_[i] = gc::closures::contactOnset(onset_[i], ci, D[i], Drest, coeffs_, params_);
+        const scalar motion = gc::closures::restMotionRate(D[i], mag(Us[i]), d_, coeffs_);
+        onset_[i] = gc::closures::contactOnset(onset_[i], ci, motion, Drest, coeffs_, params_);
     }
     onset_.correctBoundaryConditions();
 }

@@ -12,8 +12,9 @@ Description
     hindered settling of Eq. (19), F = rest_shear_factor) at c_settled <= c
     < c_o keep the c they settled at as c*, and granularRheology evaluates
     Eq. (13) from there, p_se(c + c_o - c*). A faster shear breaks the
-    contacts (c* back to c_o). Off, c* is c_o everywhere and Eq. (13) is
-    the paper's.
+    contacts (c* back to c_o); with rest_speed, so does a speed over the
+    bed above F w(c), however little the grains are sheared. Off, c* is c_o
+    everywhere and Eq. (13) is the paper's.
 
     With dilation_strain > 0, a packing prepared above c_o starts from the
     c* written into 0/cContactOnset by `collapse generate` (its contacts
@@ -32,6 +33,7 @@ Usage
         c_settled   0.5;    // the loosest c at which grains at rest touch
         dilation_strain 0.3; // optional, 0 (off) by default
         rest_shear_factor 30; // optional, 1 by default
+        rest_speed  yes;    // optional, no by default
     }
     \endverbatim
 
@@ -90,8 +92,14 @@ public:
 
         bool active() const { return active_; }
 
-        //- Updates c* from the concentration and the shear rate D [1/s]
-        void correct(const volScalarField& c, const scalarField& D);
+        //- Updates c* from the concentration, the shear rate D [1/s] and
+        //- the solid velocity
+        void correct
+        (
+            const volScalarField& c,
+            const scalarField& D,
+            const volVectorField& Us
+        );
 
         //- c* of each cell
         const volScalarField& onset() const { return onset_; }

@@ -76,6 +76,21 @@ TEST(SettledContacts, RestShearFactorScalesTheShearThatBreaksContacts) {
     EXPECT_THROW(cl::validate(s, kTable1), cl::ParameterError);
 }
 
+TEST(SettledContacts, RestBySpeedCountsASlidingBlockAsMoving) {
+    cl::SettledContactParameters s;
+    // 1 cm/s over the bed, sheared at D = 0.1 1/s: moving by a grain at
+    // 44 1/s, which breaks the contacts that the shear alone keeps
+    EXPECT_EQ(cl::restMotionRate(0.1, 0.01, 225e-6, s), 0.1);
+    s.restBySpeed = true;
+    EXPECT_NEAR(cl::restMotionRate(0.1, 0.01, 225e-6, s), 0.01 / 225e-6, 1e-9);
+    EXPECT_EQ(cl::restMotionRate(50.0, 0.01, 225e-6, s), 50.0);
+    s.restShearFactor = 30;
+    const double motion = cl::restMotionRate(0.1, 0.01, 225e-6, s);
+    EXPECT_EQ(cl::contactOnset(0.52, 0.525, motion, 0.5, s, kTable1), kTable1.c0);
+    // Creeping at 1 mm/s: 4.4 1/s, below 30 times 0.5 1/s
+    EXPECT_EQ(cl::contactOnset(0.52, 0.525, cl::restMotionRate(0.1, 0.001, 225e-6, s), 0.5, s, kTable1), 0.52);
+}
+
 TEST(SettledContacts, ValidatesTheLoosestSettledConcentration) {
     EXPECT_NO_THROW(cl::validate(kDefaults, kTable1));
     EXPECT_THROW(cl::validate(cl::SettledContactParameters{0.55}, kTable1), cl::ParameterError);
@@ -93,6 +108,17 @@ TEST(SettledContacts, PreparedOnsetCarriesTheLoadAtThePreparedPacking) {
     EXPECT_GT(cl::elasticPressure(0.58, kTable1), 2.5e5);
     // No load: the onset is the packing itself
     EXPECT_NEAR(cl::preparedOnset(0.58, 0.0, kTable1), 0.58, 1e-12);
+}
+
+TEST(SettledContacts, OnlyAPackingDenserThanItsBedNeedsDilates) {
+    // Case 3's column, 356 Pa at its bed: Eq. (13) gives 0.58 2.6e5 Pa
+    EXPECT_TRUE(cl::dilatantPacking(0.58, (2500 - 1010) * 9.81 * 0.58 * 0.042, kTable1));
+    // Case 2's, 380 Pa at its bed, where Eq. (13) gives 0.553 90 Pa
+    const double looseLoad = (2500 - 1010) * 9.81 * 0.553 * 0.048;
+    EXPECT_FALSE(cl::dilatantPacking(0.553, looseLoad, kTable1));
+    EXPECT_TRUE(cl::dilatantPacking(0.553, 0.2 * looseLoad, kTable1));
+    // At the equilibrium of Eq. (13) itself, nothing to dilate
+    EXPECT_FALSE(cl::dilatantPacking(0.56, cl::elasticPressure(0.56, kTable1), kTable1));
 }
 
 TEST(SettledContacts, ShearedOnsetRelaxesToCoOverTheDilationStrain) {

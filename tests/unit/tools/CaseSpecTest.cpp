@@ -251,12 +251,15 @@ TEST(CaseWriter, StaticPileCarriesItsWeightCellByCell) {
     EXPECT_NE(column.at("system/setFieldsDict").find("boxToCell"), std::string::npos);
 }
 
-TEST(CaseWriter, WritesTheRestShearFactorOfSettledContacts) {
+TEST(CaseWriter, WritesTheRestCriterionOfSettledContacts) {
     const auto dense = kCases / "case3-dense.ini";
     const auto byDefault = gc::caseFiles(gc::readCaseSpec(dense, {}));
     EXPECT_NE(byDefault.at("constant/granularProperties").find("rest_shear_factor 1;"), std::string::npos);
     const auto files = gc::caseFiles(gc::readCaseSpec(dense, {"settled_contacts.active=1", "rest_shear_factor=30"}));
     EXPECT_NE(files.at("constant/granularProperties").find("rest_shear_factor 30;"), std::string::npos);
+    EXPECT_NE(byDefault.at("constant/granularProperties").find("rest_speed  no;"), std::string::npos);
+    const auto bySpeed = gc::caseFiles(gc::readCaseSpec(dense, {"settled_contacts.active=1", "rest_speed=1"}));
+    EXPECT_NE(bySpeed.at("constant/granularProperties").find("rest_speed  yes;"), std::string::npos);
 }
 
 TEST(CaseWriter, ShearDilationStartsTheColumnFromItsPreparedContacts) {
@@ -276,15 +279,14 @@ TEST(CaseWriter, ShearDilationStartsTheColumnFromItsPreparedContacts) {
     EXPECT_NE(files.at("0/cContactOnset").find("internalField   nonuniform List<scalar>\n7500\n("),
               std::string::npos);
     EXPECT_NE(files.at("constant/granularProperties").find("dilation_strain 0.3;"), std::string::npos);
-    // The loose column, 4.8 cm at 0.553: Eq. (13) from c_o would carry 90 Pa
-    // of the 380 at its bed; prepared, its contacts carry it all, from an
-    // onset below c_o
+    // The loose column, 4.8 cm at 0.553: Eq. (13) from c_o carries 90 Pa of
+    // the 380 at its bed; it contracts when sheared and starts from c_o
     const auto looseSpec =
         gc::readCaseSpec(kCases / "case2-loose.ini", {"settled_contacts.active=1", "dilation_strain=0.3"});
     const auto loose = gc::preparedOnsets(looseSpec);
+    ASSERT_EQ(loose.size(), 150u * 50u);
+    for (const double onset : loose) EXPECT_EQ(onset, looseSpec.model.c0);
     const double looseWeight = (2500.0 - 1010.0) * 9.81 * 0.553 * 0.047;
-    EXPECT_NEAR(gc::closures::settledElasticPressure(0.553, loose[0], looseSpec.model), looseWeight, 1e-6);
-    EXPECT_LT(loose[0], looseSpec.model.c0);
     EXPECT_LT(gc::closures::elasticPressure(0.553, looseSpec.model), 0.25 * looseWeight);
     // Without settled contacts there is no onset to keep
     EXPECT_NE(errorOf(dense, {"dilation_strain=0.3"})

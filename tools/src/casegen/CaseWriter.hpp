@@ -48,8 +48,8 @@ std::vector<double> pileConcentration(const CaseSpec& spec);
 // shear dilation (settled_contacts.dilation_strain > 0), in blockMesh's
 // order: closures::preparedOnset of c_i at the submerged weight of the
 // column above the cell centre, (rho_s - rho_f) g c_i (column_height - y);
-// c_o outside the column. Below c_o (the loose column) the onset is
-// a settled contact's, kept at rest and broken by shear.
+// c_o outside the column, and throughout a column too loose to dilate
+// (closures::dilatantPacking: the loose one contracts when sheared).
 std::vector<double> preparedOnsets(const CaseSpec& spec);
 
 // Where the grains count as shed by the column (the diagnostics' solid_beyond):

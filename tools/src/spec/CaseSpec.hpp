@@ -59,6 +59,7 @@ struct CaseSpec {
     // "Settled contacts"); not the paper's model, off by default.
     struct SettledContacts {
         int active = 0;
+        int restSpeed = 0;  // 1: grains moving faster than F w(c) are not at rest (rest_speed)
         closures::SettledContactParameters coeffs;  // c_settled, dilation_strain; closures::validate
     } settledContacts;
     // The Coulomb friction of grains resting in cells below c_o (docs/numerics.md,

@@ -178,6 +178,10 @@ const std::vector<NumericKey> kNumericKeys = {
          "multiple of the rest shear rate w(c)/d below which grains keep their contacts (1: hindered settling "
          "over one grain)",
          "granularProperties: rest_shear_factor"},
+        {"settled_contacts.rest_speed", GC_FIELD(settledContacts.restSpeed), {}, Kind::Switch,
+         "1: grains moving over the bed faster than rest_shear_factor w(c) are not at rest either; 0: the "
+         "shear alone decides",
+         "granularProperties: rest_speed"},
         {"film_friction.active", GC_FIELD(filmFriction.active), {}, Kind::Switch,
          "1: grains resting in cells below c_o carry the Coulomb friction of their load (Eq. (17) at a free "
          "surface); 0: none below c_o, Eqs. (13)-(17) on the cell averages as written",
