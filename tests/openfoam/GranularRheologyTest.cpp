@@ -95,9 +95,8 @@ Foam::volVectorField restingLoad(Foam::fvMesh& mesh, const double (&rowC)[3],
     return f;
 }
 
-// The bed's three rows at c = rows, in simple shear u_s = (shear y, 0, 0),
-// under the load of their grains at rest
-// Corrected with the solid at velocity(x) at each cell centre x
+// Corrected with the bed's three rows at c = rows, the solid at
+// velocity(x) at each cell centre x, under the load of their grains at rest
 template <class Velocity>
 void correctMoving(Foam::granularRheology& rheology, const double (&rows)[3], Velocity velocity) {
     Foam::fvMesh& mesh = bedMesh();
@@ -107,13 +106,29 @@ void correctMoving(Foam::granularRheology& rheology, const double (&rows)[3], Ve
     rheology.correct(f.c, f.Us, restingLoad(mesh, rows, cl::Material{}));
 }
 
+// In simple shear u_s = (shear y, 0, 0)
 void correctInShear(Foam::granularRheology& rheology, const double (&rows)[3], double shear) {
     correctMoving(rheology, rows, [shear](const Foam::vector& x) { return Foam::vector(shear * x.y(), 0, 0); });
 }
 
-// Corrected with the grains sliding over the bed as a block at speed [m/s]
-void correctSliding(Foam::granularRheology& rheology, const double (&rows)[3], double speed) {
-    correctMoving(rheology, rows, [speed](const Foam::vector&) { return Foam::vector(speed, 0, 0); });
+// The rest-criterion tests' settled cells: the rows settle at 0.52 and the
+// two lower compact by 0.003 (the top row too loose to touch), corrected
+// each time by move(rheology, rows); with their contacts kept, the bottom
+// rows take Eq. (13) 0.003 above c_o
+template <class Move>
+double settleAndCompact(Foam::granularRheology& rheology, Move move) {
+    constexpr double kSettling[] = {0.52, 0.52, 0.45};
+    constexpr double kCompacted[] = {0.523, 0.523, 0.45};
+    move(rheology, kSettling);
+    move(rheology, kCompacted);
+    return cl::elasticPressure(0.553, cl::ModelParameters{});
+}
+
+// The solid sliding over the bed as a block at speed [m/s]
+auto slidingAt(double speed) {
+    return [speed](Foam::granularRheology& r, const double (&rows)[3]) {
+        correctMoving(r, rows, [speed](const Foam::vector&) { return Foam::vector(speed, 0, 0); });
+    };
 }
 
 }  // namespace
@@ -336,14 +351,10 @@ TEST(GranularRheology, RestShearFactorKeepsTheContactsOfSlowlyShearedGrains) {
     Foam::granularRheology byDefault(mesh, dictionaryFrom(strict), material, gravity(material));
     Foam::granularRheology factor30(mesh, dictionaryFrom(tolerant), material, gravity(material));
     // Sheared at 2 1/s (D = 1 1/s): twice w(c)/d at c = 0.52 (0.48 1/s), a
-    // fifteenth of 30 times it. Settled at 0.52, then compacted by 0.003
-    constexpr double kSettling[] = {0.52, 0.52, 0.45};
-    constexpr double kCompacted[] = {0.523, 0.52, 0.45};
-    for (auto* rheology : {&byDefault, &factor30}) {
-        correctInShear(*rheology, kSettling, 2);
-        correctInShear(*rheology, kCompacted, 2);
-    }
-    const double expected = cl::elasticPressure(0.553, cl::ModelParameters{});
+    // fifteenth of 30 times it
+    const auto shearedAt2 = [](Foam::granularRheology& r, const double (&rows)[3]) { correctInShear(r, rows, 2); };
+    settleAndCompact(byDefault, shearedAt2);
+    const double expected = settleAndCompact(factor30, shearedAt2);
     for (int celli = 0; celli < 3; ++celli) {
         EXPECT_EQ(byDefault.pse()[celli], 0) << "contacts broken, cell " << celli;
         EXPECT_NEAR(factor30.pse()[celli], expected, 1e-9 * expected) << "contacts kept, cell " << celli;
@@ -357,23 +368,16 @@ TEST(GranularRheology, RestSpeedBreaksTheContactsOfASlidingBlock) {
     const char* bySpeed = "settledContacts { active yes; rest_shear_factor 30; rest_speed yes; }";
     Foam::granularRheology sheared(mesh, dictionaryFrom(shearOnly), material, gravity(material));
     Foam::granularRheology moving(mesh, dictionaryFrom(bySpeed), material, gravity(material));
-    // Settled at 0.52 and compacted by 0.003 while the rows slide at
-    // 1 cm/s, a grain in 1/44 s where 30 w(c)/d is 14 1/s; above the bottom
-    // row nothing shears them
-    constexpr double kSettling[] = {0.52, 0.52, 0.45};
-    constexpr double kCompacted[] = {0.523, 0.523, 0.45};
-    for (auto* rheology : {&sheared, &moving}) {
-        correctSliding(*rheology, kSettling, 0.01);
-        correctSliding(*rheology, kCompacted, 0.01);
-    }
-    const double expected = cl::elasticPressure(0.553, cl::ModelParameters{});
+    // Sliding at 1 cm/s, a grain in 1/44 s where 30 w(c)/d is 14 1/s;
+    // above the bottom row nothing shears them
+    settleAndCompact(sheared, slidingAt(0.01));
+    const double expected = settleAndCompact(moving, slidingAt(0.01));
     for (int celli = 3; celli < 6; ++celli) {
         EXPECT_NEAR(sheared.pse()[celli], expected, 1e-9 * expected) << "unsheared: at rest, cell " << celli;
         EXPECT_EQ(moving.pse()[celli], 0) << "sliding: moving, cell " << celli;
     }
     // Creeping at 1 mm/s (4.4 1/s) they keep their contacts
-    correctSliding(moving, kSettling, 0.001);
-    correctSliding(moving, kCompacted, 0.001);
+    settleAndCompact(moving, slidingAt(0.001));
     for (int celli = 3; celli < 6; ++celli) {
         EXPECT_NEAR(moving.pse()[celli], expected, 1e-9 * expected) << "creeping, cell " << celli;
     }
