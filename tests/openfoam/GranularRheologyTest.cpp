@@ -124,6 +124,22 @@ double settleAndCompact(Foam::granularRheology& rheology, Move move) {
     return cl::elasticPressure(0.553, cl::ModelParameters{});
 }
 
+// Two rheologies on the bed mesh with the settledContacts dictionaries of
+// a reference rest criterion and of the one under test
+struct RestCriteria {
+    Foam::granularRheology reference, tested;
+    RestCriteria(const char* referenceDict, const char* testedDict)
+        : reference(bedMesh(), dictionaryFrom(referenceDict), cl::Material{}, gravity(cl::Material{})),
+          tested(bedMesh(), dictionaryFrom(testedDict), cl::Material{}, gravity(cl::Material{})) {}
+};
+
+// p_se of the three cells of the row from cell `first` against expected
+void expectRow(const Foam::granularRheology& rheology, int first, double expected, const char* what) {
+    for (int celli = first; celli < first + 3; ++celli) {
+        EXPECT_NEAR(rheology.pse()[celli], expected, 1e-9 * expected) << what << ", cell " << celli;
+    }
+}
+
 // The solid sliding over the bed as a block at speed [m/s]
 auto slidingAt(double speed) {
     return [speed](Foam::granularRheology& r, const double (&rows)[3]) {
@@ -344,41 +360,27 @@ TEST(GranularRheology, SettledGrainsGainContactPressureAsTheyCompactAndLoseItUnd
 }
 
 TEST(GranularRheology, RestShearFactorKeepsTheContactsOfSlowlyShearedGrains) {
-    Foam::fvMesh& mesh = bedMesh();
-    const cl::Material material;
-    const char* strict = "settledContacts { active yes; c_settled 0.5; }";
-    const char* tolerant = "settledContacts { active yes; c_settled 0.5; rest_shear_factor 30; }";
-    Foam::granularRheology byDefault(mesh, dictionaryFrom(strict), material, gravity(material));
-    Foam::granularRheology factor30(mesh, dictionaryFrom(tolerant), material, gravity(material));
+    RestCriteria rest("settledContacts { active yes; c_settled 0.5; }",
+                      "settledContacts { active yes; c_settled 0.5; rest_shear_factor 30; }");
     // Sheared at 2 1/s (D = 1 1/s): twice w(c)/d at c = 0.52 (0.48 1/s), a
     // fifteenth of 30 times it
     const auto shearedAt2 = [](Foam::granularRheology& r, const double (&rows)[3]) { correctInShear(r, rows, 2); };
-    settleAndCompact(byDefault, shearedAt2);
-    const double expected = settleAndCompact(factor30, shearedAt2);
-    for (int celli = 0; celli < 3; ++celli) {
-        EXPECT_EQ(byDefault.pse()[celli], 0) << "contacts broken, cell " << celli;
-        EXPECT_NEAR(factor30.pse()[celli], expected, 1e-9 * expected) << "contacts kept, cell " << celli;
-    }
+    settleAndCompact(rest.reference, shearedAt2);
+    const double expected = settleAndCompact(rest.tested, shearedAt2);
+    expectRow(rest.reference, 0, 0, "contacts broken");
+    expectRow(rest.tested, 0, expected, "contacts kept");
 }
 
 TEST(GranularRheology, RestSpeedBreaksTheContactsOfASlidingBlock) {
-    Foam::fvMesh& mesh = bedMesh();
-    const cl::Material material;
-    const char* shearOnly = "settledContacts { active yes; rest_shear_factor 30; }";
-    const char* bySpeed = "settledContacts { active yes; rest_shear_factor 30; rest_speed yes; }";
-    Foam::granularRheology sheared(mesh, dictionaryFrom(shearOnly), material, gravity(material));
-    Foam::granularRheology moving(mesh, dictionaryFrom(bySpeed), material, gravity(material));
+    RestCriteria rest("settledContacts { active yes; rest_shear_factor 30; }",
+                      "settledContacts { active yes; rest_shear_factor 30; rest_speed yes; }");
     // Sliding at 1 cm/s, a grain in 1/44 s where 30 w(c)/d is 14 1/s;
     // above the bottom row nothing shears them
-    settleAndCompact(sheared, slidingAt(0.01));
-    const double expected = settleAndCompact(moving, slidingAt(0.01));
-    for (int celli = 3; celli < 6; ++celli) {
-        EXPECT_NEAR(sheared.pse()[celli], expected, 1e-9 * expected) << "unsheared: at rest, cell " << celli;
-        EXPECT_EQ(moving.pse()[celli], 0) << "sliding: moving, cell " << celli;
-    }
+    settleAndCompact(rest.reference, slidingAt(0.01));
+    const double expected = settleAndCompact(rest.tested, slidingAt(0.01));
+    expectRow(rest.reference, 3, expected, "unsheared: at rest");
+    expectRow(rest.tested, 3, 0, "sliding: moving");
     // Creeping at 1 mm/s (4.4 1/s) they keep their contacts
-    settleAndCompact(moving, slidingAt(0.001));
-    for (int celli = 3; celli < 6; ++celli) {
-        EXPECT_NEAR(moving.pse()[celli], expected, 1e-9 * expected) << "creeping, cell " << celli;
-    }
+    settleAndCompact(rest.tested, slidingAt(0.001));
+    expectRow(rest.tested, 3, expected, "creeping");
 }
