@@ -30,9 +30,9 @@ double restMotionRate(double D, double speed, double d, const SettledContactPara
     return s.restBySpeed ? std::max(D, speed / d) : D;
 }
 
-double contactOnset(double previous, double c, double D, double Drest,
+double contactOnset(double previous, double c, double motion, double Drest,
                     const SettledContactParameters& s, const ModelParameters& p) {
-    if (D >= s.restShearFactor * Drest || c < s.cSettled) return p.c0;
+    if (motion >= s.restShearFactor * Drest || c < s.cSettled) return p.c0;
     return std::min(previous, c);
 }
 

@@ -56,11 +56,12 @@ double restShearRate(double ws, double n, double c, double d);
 double restMotionRate(double D, double speed, double d, const SettledContactParameters& s);
 
 // The onset c* of a cell's contacts after one update, from its previous
-// onset, its concentration c and its motion rate D (restMotionRate)
-// against the rest shear rate Drest times restShearFactor: c_o while sheared faster or looser
-// than cSettled; at rest, the lower of the previous onset and c (grains
-// keep the contacts they settled with and gain pressure as they compact).
-double contactOnset(double previous, double c, double D, double Drest,
+// onset, its concentration c and its motion rate (restMotionRate) against
+// the rest shear rate Drest times restShearFactor: c_o while moving faster
+// or looser than cSettled; at rest, the lower of the previous onset and c
+// (grains keep the contacts they settled with and gain pressure as they
+// compact).
+double contactOnset(double previous, double c, double motion, double Drest,
                     const SettledContactParameters& s, const ModelParameters& p);
 
 // Shear dilation: the onset of a packing prepared at c that carries the

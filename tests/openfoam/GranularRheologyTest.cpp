@@ -113,16 +113,17 @@ void correctInShear(Foam::granularRheology& rheology, const double (&rows)[3], d
 
 // The rest-criterion tests' settled cells: the rows settle at 0.52 and the
 // two lower compact by 0.003 (the top row too loose to touch), corrected
-// each time by move(rheology, rows); with their contacts kept, the bottom
-// rows take Eq. (13) 0.003 above c_o
+// each time by move(rheology, rows)
 template <class Move>
-double settleAndCompact(Foam::granularRheology& rheology, Move move) {
+void settleAndCompact(Foam::granularRheology& rheology, Move move) {
     constexpr double kSettling[] = {0.52, 0.52, 0.45};
     constexpr double kCompacted[] = {0.523, 0.523, 0.45};
     move(rheology, kSettling);
     move(rheology, kCompacted);
-    return cl::elasticPressure(0.553, cl::ModelParameters{});
 }
+
+// p_se of those cells with their contacts kept: Eq. (13) 0.003 above c_o
+double keptContactPressure() { return cl::elasticPressure(0.553, cl::ModelParameters{}); }
 
 // Two rheologies on the bed mesh with the settledContacts dictionaries of
 // a reference rest criterion and of the one under test
@@ -366,7 +367,8 @@ TEST(GranularRheology, RestShearFactorKeepsTheContactsOfSlowlyShearedGrains) {
     // fifteenth of 30 times it
     const auto shearedAt2 = [](Foam::granularRheology& r, const double (&rows)[3]) { correctInShear(r, rows, 2); };
     settleAndCompact(rest.reference, shearedAt2);
-    const double expected = settleAndCompact(rest.tested, shearedAt2);
+    settleAndCompact(rest.tested, shearedAt2);
+    const double expected = keptContactPressure();
     expectRow(rest.reference, 0, 0, "contacts broken");
     expectRow(rest.tested, 0, expected, "contacts kept");
 }
@@ -377,7 +379,8 @@ TEST(GranularRheology, RestSpeedBreaksTheContactsOfASlidingBlock) {
     // Sliding at 1 cm/s, a grain in 1/44 s where 30 w(c)/d is 14 1/s;
     // above the bottom row nothing shears them
     settleAndCompact(rest.reference, slidingAt(0.01));
-    const double expected = settleAndCompact(rest.tested, slidingAt(0.01));
+    settleAndCompact(rest.tested, slidingAt(0.01));
+    const double expected = keptContactPressure();
     expectRow(rest.reference, 3, expected, "unsheared: at rest");
     expectRow(rest.tested, 3, 0, "sliding: moving");
     // Creeping at 1 mm/s (4.4 1/s) they keep their contacts
