@@ -11,9 +11,10 @@ add_library(gc_closures STATIC
 target_include_directories(gc_closures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gc_closures PUBLIC fmt::fmt PRIVATE gc_warnings)
 
-# Collapse diagnostics on cell samples (H, L, profiles): plain C++17 too,
-# shared by the function object and offline extraction.
-add_library(gc_diagnostics STATIC diagnostics/ContourMetrics.cpp)
+# Collapse diagnostics on cell samples (H, L, profiles) and the rest of the
+# fronts: plain C++17 too, shared by the function object and offline
+# extraction.
+add_library(gc_diagnostics STATIC diagnostics/ContourMetrics.cpp diagnostics/FrontRest.cpp)
 target_include_directories(gc_diagnostics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gc_diagnostics PRIVATE gc_warnings)
 

@@ -12,7 +12,8 @@ add_executable(closures_tests
 target_link_libraries(closures_tests PRIVATE gc_closures GTest::gtest_main gc_warnings)
 gtest_discover_tests(closures_tests TEST_PREFIX "closures.")
 
-add_executable(diagnostics_tests unit/diagnostics/ContourMetricsTest.cpp)
+add_executable(diagnostics_tests unit/diagnostics/ContourMetricsTest.cpp
+    unit/diagnostics/FrontRestTest.cpp)
 target_link_libraries(diagnostics_tests PRIVATE gc_diagnostics GTest::gtest_main gc_warnings)
 gtest_discover_tests(diagnostics_tests TEST_PREFIX "diagnostics.")
 

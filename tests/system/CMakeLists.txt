@@ -22,6 +22,10 @@ add_solver_spec_test(outerLoopConverges outer_loop_test.sh case2-loose.ini)
 add_solver_spec_test(denseDilatancySmoke dense_smoke_test.sh case3-dense.ini)
 add_solver_spec_test(bedAtRest bed_at_rest_test.sh static-pile.ini)
 add_solver_spec_test(pileAtRest pile_at_rest_test.sh static-pile.ini)
+add_test(NAME system.solver.restEndsTheRun
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/rest_stop_test.sh ${PROJECT_SOURCE_DIR}/cases/static-pile.ini
+        ${GC_TEST_CASES}/solver ${PROJECT_SOURCE_DIR}/cases/case2-loose.ini)
+set_tests_properties(system.solver.restEndsTheRun PROPERTIES ENVIRONMENT "${GC_SOLVER_ENV}")
 add_solver_spec_test(filmStops film_stops_test.sh static-pile.ini)
 add_solver_spec_test(filmFallConvergesInTheStep film_step_test.sh static-pile.ini)
 add_test(NAME system.regression.looseRunout

@@ -173,6 +173,33 @@ void Foam::functionObjects::collapseDiagnostics::writeFileHeader(Ostream& os)
 }
 
 
+void Foam::functionObjects::collapseDiagnostics::stopAtRest
+(
+    const std::vector<gc::diagnostics::ContourMetrics>& metrics
+)
+{
+    bool atRest = false;
+    if (Pstream::master())
+    {
+        std::vector<double> fronts;
+        for (const auto& m : metrics)
+        {
+            fronts.push_back(m.runout);
+        }
+        atRest = frontRest_.add(time_.value(), fronts);
+    }
+    Pstream::scatter(atRest);
+    if (atRest)
+    {
+        Info<< type() << ' ' << name() << ": the deposit is at rest at t = "
+            << time_.timeName() << " s (no L moved by " << frontRest_.criterion().distance
+            << " m over the last " << frontRest_.criterion().window << " s); ending the run"
+            << endl;
+        time_.stopAt(Time::stopAtControls::saWriteNow);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::collapseDiagnostics::collapseDiagnostics
@@ -186,6 +213,7 @@ Foam::functionObjects::collapseDiagnostics::collapseDiagnostics
     writeFile(mesh_, name, typeName, dict),
     hasSolidBeyond_(false),
     solidBeyond_(0),
+    frontRest_(gc::diagnostics::RestCriterion{}),
     g_
     (
         uniformDimensionedVectorField
@@ -237,6 +265,10 @@ bool Foam::functionObjects::collapseDiagnostics::read(const dictionary& dict)
     levels_ = dict.lookupOrDefault<scalarList>("levels", scalarList({0.5, 0.1}));
     bedProbes_ = dict.lookupOrDefault<scalarList>("bedProbes", scalarList());
     findProbeCells(dict);
+    gc::diagnostics::RestCriterion rest;
+    rest.window = dict.lookupOrDefault<scalar>("restWindow", rest.window);
+    rest.distance = dict.lookupOrDefault<scalar>("restDistance", rest.distance);
+    frontRest_ = gc::diagnostics::FrontRest(rest);
     hasSolidBeyond_ = dict.readIfPresent("solidBeyond", solidBeyond_);
     if (hasSolidBeyond_)
     {
@@ -287,6 +319,7 @@ bool Foam::functionObjects::collapseDiagnostics::write()
         os  << endl;
         writeProfiles(metrics);
     }
+    stopAtRest(metrics);
     return true;
 }
 

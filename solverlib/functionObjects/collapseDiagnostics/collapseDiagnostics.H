@@ -39,12 +39,18 @@ Usage
             levels          (0.5 0.1);  // contours for H and L
             bedProbes       (0.02 0.05 0.1);  // x [m] of pressure probes on the bed
             solidBeyond     0.065;      // optional: x [m] of the shed share
+            restWindow      2;          // optional: end the run once no L has
+            restDistance    0.001;      // moved by 1 mm over 2 s (0: off)
         }
     }
     \endverbatim
     Output: postProcessing/<name>/<startTime>/collapseDiagnostics.dat, and
     profile_c<level>.dat with the contour height h(x) of every column at
     every write (rows: time x h); g comes from constant/g.
+
+    With restWindow > 0 the run ends, its fields written, at the first write
+    at which no level's L has moved by restDistance over the last
+    restWindow seconds (gc::diagnostics::FrontRest): a deposit at rest.
 
 SourceFiles
     collapseDiagnostics.C
@@ -61,6 +67,7 @@ SourceFiles
 #include "OFstream.H"
 #include "PtrList.H"
 #include "diagnostics/ContourMetrics.hpp"
+#include "diagnostics/FrontRest.hpp"
 
 #include <vector>
 
@@ -103,6 +110,9 @@ class collapseDiagnostics
         //- One file of profiles h(x) per level (master only)
         PtrList<OFstream> profileFiles_;
 
+        //- The fronts' history, to end the run once they stand (master only)
+        gc::diagnostics::FrontRest frontRest_;
+
 
     // Private Member Functions
 
@@ -138,6 +148,10 @@ class collapseDiagnostics
         scalarList probeValues(const volScalarField& pd) const;
 
         void writeFileHeader(Ostream& os);
+
+        //- Ends the run, written, once every level's L has stood for
+        //- restWindow (on all ranks, from the master's contours)
+        void stopAtRest(const std::vector<gc::diagnostics::ContourMetrics>& metrics);
 
         collapseDiagnostics(const collapseDiagnostics&) = delete;
         void operator=(const collapseDiagnostics&) = delete;

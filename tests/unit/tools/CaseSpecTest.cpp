@@ -262,6 +262,22 @@ TEST(CaseWriter, WritesTheRestCriterionOfSettledContacts) {
     EXPECT_NE(bySpeed.at("constant/granularProperties").find("rest_speed  yes;"), std::string::npos);
 }
 
+TEST(CaseWriter, EndsTheRunOnceTheDepositIsAtRestWhenAsked) {
+    const auto dense = kCases / "case3-dense.ini";
+    const auto byDefault = gc::caseFiles(gc::readCaseSpec(dense, {}));
+    EXPECT_NE(byDefault.at("system/controlDict").find("restWindow      0;"), std::string::npos) << "off";
+    const auto files =
+        gc::caseFiles(gc::readCaseSpec(dense, {"time.end=60", "rest_window=2", "rest_distance=5e-4"}));
+    EXPECT_NE(files.at("system/controlDict").find("restWindow      2;\n        restDistance    0.0005;"),
+              std::string::npos);
+    // A window as long as the run could never close
+    const std::string error = errorOf(dense, {"rest_window=12"});
+    EXPECT_NE(error.find("time.rest_window = 12 is out of range: allowed 0 (off), or 0 < rest_window < time.end"),
+              std::string::npos)
+        << error;
+    EXPECT_NE(errorOf(dense, {"rest_distance=0"}).find("time.rest_distance"), std::string::npos);
+}
+
 TEST(CaseWriter, ShearDilationStartsTheColumnFromItsPreparedContacts) {
     const auto dense = kCases / "case3-dense.ini";
     EXPECT_EQ(gc::caseFiles(gc::readCaseSpec(dense, {})).count("0/cContactOnset"), 0u) << "off by default";
@@ -285,7 +301,7 @@ TEST(CaseWriter, ShearDilationStartsTheColumnFromItsPreparedContacts) {
         gc::readCaseSpec(kCases / "case2-loose.ini", {"settled_contacts.active=1", "dilation_strain=0.3"});
     const auto loose = gc::preparedOnsets(looseSpec);
     ASSERT_EQ(loose.size(), 150u * 50u);
-    for (const double onset : loose) EXPECT_EQ(onset, looseSpec.model.c0);
+    for (const double looseOnset : loose) EXPECT_EQ(looseOnset, looseSpec.model.c0);
     const double looseWeight = (2500.0 - 1010.0) * 9.81 * 0.553 * 0.047;
     EXPECT_LT(gc::closures::elasticPressure(0.553, looseSpec.model), 0.25 * looseWeight);
     // Without settled contacts there is no onset to keep

@@ -152,10 +152,11 @@ std::string controlDict(const CaseSpec& s) {
         "        writeControl    adjustableRunTime;\n        writeInterval   {:.10g};\n"
         "        c               c;\n        p               p;\n        rhoF            {:.10g};\n"
         "        rhoS            {:.10g};\n        levels          (0.5 0.1);\n"
-        "        bedProbes       ({:.10g});\n        solidBeyond     {:.10g};\n    }}\n}}\n",
+        "        bedProbes       ({:.10g});\n        solidBeyond     {:.10g};\n"
+        "        restWindow      {:.10g};\n        restDistance    {:.10g};\n    }}\n}}\n",
         t.end, std::min(1e-5, t.maxDeltaT), t.writeInterval, t.maxCo, t.maxCoDense, t.maxDeltaC,
         t.maxDeltaT, t.minDeltaT, functionObjectsLibrary(), t.diagnosticsInterval, s.material.rhoF,
-        s.material.rhoS, fmt::join(s.bedProbes, " "), shedBoundary(s));
+        s.material.rhoS, fmt::join(s.bedProbes, " "), shedBoundary(s), t.restWindow, t.restDistance);
 }
 
 // The column is set by setFields on a zero c; a pile is written into 0/c

@@ -53,6 +53,10 @@ struct CaseSpec {
         double quietDeltaC = 5e-5;
         int mixturePredictor = 1;  // 1: mixture predictor + SIMPLEC, 0: neither
         int fluxMemory = 0;        // the old face flux's share: 0 relative (v1912's), 1 courant
+        // The run ends before `end` once no front (L of c = 0.5, 0.1) has
+        // moved by restDistance [m] over the last restWindow [s]; 0: at end
+        double restWindow = 0.0;
+        double restDistance = 1e-3;
     } time;
     closures::Regularisation regularisation;  // defaults and ranges shared with the solver
     // Contacts of grains that come to rest below c_o (docs/physics.md,

@@ -149,6 +149,16 @@ const std::vector<NumericKey> kNumericKeys = {
          "share of the old face flux a step keeps: 0, 1 - |phi0 - S.u0|/|phi0| (v1912's); 1, 1 - |phi0 - "
          "S.u0| dt/(dx |S|), whose loss vanishes with the step",
          "fvSolution: fluxMemory"},
+        {"time.rest_window", GC_FIELD(time.restWindow),
+         when([](const CaseSpec& s, double v) { return v == 0 || (v > 0 && v < s.time.end); },
+              "0 (off), or 0 < rest_window < time.end"),
+         R,
+         "the run ends before time.end once no front (L of c = 0.5 and 0.1) has moved by rest_distance over "
+         "this last span [s]; 0: it runs to time.end",
+         "controlDict: collapseDiagnostics restWindow"},
+        {"time.rest_distance", GC_FIELD(time.restDistance), positive(), R,
+         "least motion of a front over rest_window that counts as moving [m]",
+         "controlDict: collapseDiagnostics restDistance"},
         {"regularisation.D_small", GC_FIELD(regularisation.DSmall), kClosures, R,
          "shear-rate floor of Eqs. (14)-(17) [1/s]", "granularProperties: D_small"},
         {"regularisation.nu_max", GC_FIELD(regularisation.nuMax), kClosures, R,
