@@ -155,10 +155,10 @@ const std::vector<NumericKey> kNumericKeys = {
          R,
          "the run ends before time.end once no front (L of c = 0.5 and 0.1) has moved by rest_distance over "
          "this last span [s]; 0: it runs to time.end",
-         "controlDict: collapseDiagnostics restWindow"},
+         "controlDict: restWindow"},
         {"time.rest_distance", GC_FIELD(time.restDistance), positive(), R,
          "least motion of a front over rest_window that counts as moving [m]",
-         "controlDict: collapseDiagnostics restDistance"},
+         "controlDict: restDistance"},
         {"regularisation.D_small", GC_FIELD(regularisation.DSmall), kClosures, R,
          "shear-rate floor of Eqs. (14)-(17) [1/s]", "granularProperties: D_small"},
         {"regularisation.nu_max", GC_FIELD(regularisation.nuMax), kClosures, R,
