@@ -268,6 +268,13 @@ bool Foam::functionObjects::collapseDiagnostics::read(const dictionary& dict)
     gc::diagnostics::RestCriterion rest;
     rest.window = dict.lookupOrDefault<scalar>("restWindow", rest.window);
     rest.distance = dict.lookupOrDefault<scalar>("restDistance", rest.distance);
+    if (!(rest.window >= 0) || !(rest.distance > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "restWindow " << rest.window << ", restDistance " << rest.distance
+            << ": allowed restWindow >= 0 (0: off) and restDistance > 0"
+            << exit(FatalIOError);
+    }
     frontRest_ = gc::diagnostics::FrontRest(rest);
     hasSolidBeyond_ = dict.readIfPresent("solidBeyond", solidBeyond_);
     if (hasSolidBeyond_)
