@@ -6,8 +6,8 @@
 namespace gc::diagnostics {
 
 bool FrontRest::add(double t, const std::vector<double>& fronts) {
+    if (!(criterion_.window > 0.0)) return false;  // off: keep no history
     samples_.emplace_back(t, fronts);
-    if (!(criterion_.window > 0.0)) return false;
     // Keep the newest sample at or before the window's start, so that the
     // samples kept span the window
     const double start = t - criterion_.window;

@@ -178,6 +178,11 @@ void Foam::functionObjects::collapseDiagnostics::stopAtRest
     const std::vector<gc::diagnostics::ContourMetrics>& metrics
 )
 {
+    // Off on every rank alike: no history, no communication
+    if (!(frontRest_.criterion().window > 0))
+    {
+        return;
+    }
     bool atRest = false;
     if (Pstream::master())
     {
