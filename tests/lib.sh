@@ -63,6 +63,11 @@ diagnostics_column() {
     ' "$1/postProcessing/collapse/$start/collapseDiagnostics.dat"
 }
 
+# latest_time <case>: the name of the case's latest time directory
+latest_time() {
+    (cd "$1" && ls -d [0-9]* | sort -g | tail -1)
+}
+
 # solid_mass_change <case>: |relative solid mass change| the solver logged last
 solid_mass_change() {
     distance "$(grep "Solid mass relative change" "$1/log.solver" | tail -1 | awk '{print $NF}')"

@@ -15,7 +15,7 @@ generate_case "$1" "$holding" "${rest[@]}" --set model.eta_1=0.7 --set model.eta
 mesh_case "$holding"
 run_solver "$holding"
 grep -q "the deposit is at rest" "$holding/log.solver" || { echo "no rest in the log"; exit 1; }
-ended=$(ls -d "$holding"/[0-9]* | xargs -n1 basename | sort -g | tail -1)
+ended=$(latest_time "$holding")
 check "end of the pile at rest [s]" "$ended" lt 0.1
 check "  one window after the first row" "$ended" gt 0.055
 
@@ -24,4 +24,4 @@ generate_case "$3" "$collapsing" "${rest[@]}" --set time.end=0.2 --set write_int
 mesh_case "$collapsing"
 run_solver "$collapsing"
 if grep -q "the deposit is at rest" "$collapsing/log.solver"; then echo "a collapse taken for at rest"; exit 1; fi
-check "end of the collapse [s]" "$(ls -d "$collapsing"/[0-9]* | xargs -n1 basename | sort -g | tail -1)" near 0.2:1e-6
+check "end of the collapse [s]" "$(latest_time "$collapsing")" near 0.2:1e-6

@@ -56,7 +56,7 @@ grep -q "^status=running" "$work/killed/run-state" || { echo "killed run is not 
 # The kill may or may not have landed while a time was being written: cut
 # the latest time's Us short as such a kill does, so that the resume meets a
 # torn write every time.
-latest=$(cd "$work/killed" && ls -d [0-9]* | sort -g | tail -1)
+latest=$(latest_time "$work/killed")
 [ "$latest" != 0 ] || { echo "no time written before the kill"; exit 1; }
 truncate -s 2000 "$work/killed/$latest/Us"
 collapse run "$work/killed" > "$work/resumed.out" 2>&1 || { cat "$work/resumed.out"; exit 1; }
