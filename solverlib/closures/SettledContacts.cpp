@@ -36,7 +36,8 @@ double contactOnset(double previous, double c, double motion, double Drest,
     return std::min(previous, c);
 }
 
-double preparedOnset(double c, double load, const ModelParameters& p) {
+double preparedOnset(double c, double load, const SettledContactParameters& s, const ModelParameters& p) {
+    if (s.stiffOnset) return elasticConcentration(elasticPressure(c, p) - load, p);
     return c - (elasticConcentration(load, p) - p.c0);  // Eq. (13) carries the load at c
 }
 
@@ -50,12 +51,26 @@ double shearedOnset(double previous, double c, double strain,
     return p.c0 + kept * std::exp(-strain / s.dilationStrain);
 }
 
+namespace {
+
+bool incrementLaw(double onset, const SettledContactParameters& s, const ModelParameters& p) {
+    return s.stiffOnset && onset > p.c0;
+}
+
+}  // namespace
+
 // c* = c_o leaves c unchanged to the last bit: c + 0.
-double settledElasticPressure(double c, double onset, const ModelParameters& p) {
+double settledElasticPressure(double c, double onset, const SettledContactParameters& s,
+                              const ModelParameters& p) {
+    if (incrementLaw(onset, s, p)) {
+        return c > onset ? elasticPressure(c, p) - elasticPressure(onset, p) : 0.0;  // Eq. (13)'s increment
+    }
     return elasticPressure(c + (p.c0 - onset), p);  // Eq. (13), shifted
 }
 
-double settledElasticPressureDerivative(double c, double onset, const ModelParameters& p) {
+double settledElasticPressureDerivative(double c, double onset, const SettledContactParameters& s,
+                                        const ModelParameters& p) {
+    if (incrementLaw(onset, s, p)) return c > onset ? elasticPressureDerivative(c, p) : 0.0;
     return elasticPressureDerivative(c + (p.c0 - onset), p);
 }
 

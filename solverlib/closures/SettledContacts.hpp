@@ -40,6 +40,11 @@ struct SettledContactParameters {
     // are not at rest either, however little they are sheared (a block
     // sliding on a sheared base); false: the shear alone decides
     bool restBySpeed = false;
+    // Whether a packing above c_o carries Eq. (13)'s increment from its
+    // onset, p_se(c) - p_se(c*), with the stiffness Eq. (13) has at c,
+    // instead of Eq. (13) shifted to start at c* (docs/physics.md, "Stiff
+    // prepared contacts"); below c_o the shifted law either way
+    bool stiffOnset = false;
 };
 
 // Throws ParameterError unless 0 < cSettled < c_o, dilationStrain >= 0 and
@@ -70,7 +75,9 @@ double contactOnset(double previous, double c, double motion, double Drest,
 // at c_o a dense one pushes its grains apart (2.6e5 Pa at Case 3's 0.58)
 // and a loose one carries only part of its weight (Case 2's 0.553: 90 of
 // 380 Pa at the bed); a loose one's onset is below c_o.
-double preparedOnset(double c, double load, const ModelParameters& p);
+// With stiffOnset, c_e(p_se(c) - load): the onset from which Eq. (13)'s
+// increment carries the load.
+double preparedOnset(double c, double load, const SettledContactParameters& s, const ModelParameters& p);
 
 // Whether a packing prepared at c dilates when sheared: whether it is
 // denser than Eq. (13) needs to carry the load at its bed [Pa] (Case 3's
@@ -87,8 +94,11 @@ double shearedOnset(double previous, double c, double strain,
                     const SettledContactParameters& s, const ModelParameters& p);
 
 // Eq. (13) with its onset at c*: p_se(c + c_o - c*) [Pa], and its
-// derivative in c. With c* = c_o, Eq. (13) itself.
-double settledElasticPressure(double c, double onset, const ModelParameters& p);
-double settledElasticPressureDerivative(double c, double onset, const ModelParameters& p);
+// derivative in c; with stiffOnset and c* > c_o, p_se(c) - p_se(c*) for c
+// above c*. With c* = c_o, Eq. (13) itself either way.
+double settledElasticPressure(double c, double onset, const SettledContactParameters& s,
+                              const ModelParameters& p);
+double settledElasticPressureDerivative(double c, double onset, const SettledContactParameters& s,
+                                        const ModelParameters& p);
 
 }  // namespace gc::closures

@@ -43,6 +43,23 @@ Foam::scalar secantStiffness
     return Foam::mag(dc) > 1e-9 ? (cN*pseN - cO*pseO)/dc : tangent;
 }
 
+// The secant where it lies between 0 and the larger of the two cells'
+// tangents, as it does wherever c p_se is one increasing function of c
+// across the face; the interpolated tangent elsewhere
+Foam::scalar boundedSecantStiffness
+(
+    const Foam::scalar cO,
+    const Foam::scalar pseO,
+    const Foam::scalar cN,
+    const Foam::scalar pseN,
+    const Foam::scalar tangent,
+    const Foam::scalar largestTangent
+)
+{
+    const Foam::scalar secant = secantStiffness(cO, pseO, cN, pseN, tangent);
+    return secant >= 0 && secant <= largestTangent ? secant : tangent;
+}
+
 //- filmFriction { active yes|no; } in dict; on when absent
 bool filmFrictionSwitch(const Foam::dictionary& dict)
 {
@@ -102,9 +119,9 @@ void Foam::granularRheology::correct
     forAll(c, i)
     {
         const scalar ci = max(c[i], scalar(0));
-        pse_[i] = cl::settledElasticPressure(ci, onset[i], params_);     // Eq. (13)
-        cPsePrime_[i] =
-            pse_[i] + ci*cl::settledElasticPressureDerivative(ci, onset[i], params_);
+        pse_[i] = cl::settledElasticPressure(ci, onset[i], contacts_.coeffs(), params_);  // Eq. (13)
+        cPsePrime_[i] = pse_[i]
+          + ci*cl::settledElasticPressureDerivative(ci, onset[i], contacts_.coeffs(), params_);
         psr_[i] = rheologicalPressure(ci, D[i]);
         nus_[i] = viscosity(ci, pse_[i], psr_[i], D[i]);
     }
@@ -259,13 +276,22 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::faceStiffness
     surfaceScalarField& stiffness = tstiffness.ref();
     const labelUList& owner = mesh.owner();
     const labelUList& neighbour = mesh.neighbour();
+    // Where the cells' contacts start at different onsets, c p_se is not one
+    // function of c across the face: the secant of two laws can be of
+    // either sign and any size
+    const bool bounded = pseDependsOnOnset();
 
     forAll(owner, facei)
     {
         const label o = owner[facei];
         const label n = neighbour[facei];
-        stiffness[facei] =
-            secantStiffness(c[o], pse_[o], c[n], pse_[n], stiffness[facei]);
+        stiffness[facei] = bounded
+          ? boundedSecantStiffness
+            (
+                c[o], pse_[o], c[n], pse_[n], stiffness[facei],
+                max(cPsePrime_[o], cPsePrime_[n])
+            )
+          : secantStiffness(c[o], pse_[o], c[n], pse_[n], stiffness[facei]);
     }
 
     // Processor faces are interior faces too: the same secant, with the
@@ -280,13 +306,21 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::faceStiffness
         const scalarField cN(c.boundaryField()[patchi].patchNeighbourField());
         const scalarField pO(pse_.boundaryField()[patchi].patchInternalField());
         const scalarField pN(pse_.boundaryField()[patchi].patchNeighbourField());
+        const scalarField tO(cPsePrime_.boundaryField()[patchi].patchInternalField());
+        const scalarField tN(cPsePrime_.boundaryField()[patchi].patchNeighbourField());
         scalarField& patchStiffness = stiffness.boundaryFieldRef()[patchi];
         forAll(patchStiffness, facei)
         {
-            patchStiffness[facei] = secantStiffness
-            (
-                cO[facei], pO[facei], cN[facei], pN[facei], patchStiffness[facei]
-            );
+            patchStiffness[facei] = bounded
+              ? boundedSecantStiffness
+                (
+                    cO[facei], pO[facei], cN[facei], pN[facei], patchStiffness[facei],
+                    max(tO[facei], tN[facei])
+                )
+              : secantStiffness
+                (
+                    cO[facei], pO[facei], cN[facei], pN[facei], patchStiffness[facei]
+                );
         }
     }
     return tstiffness;

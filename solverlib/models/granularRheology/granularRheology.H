@@ -202,8 +202,19 @@ public:
         //- (c p_se)_N - (c p_se)_O over c_N - c_O (the tangent where they are
         //- equal): linearised with it, the elastic flux at the current c is
         //- exact even across the column's surface, where c p_se(c) is far
-        //- from linear over one cell
+        //- from linear over one cell. With pseDependsOnOnset, the
+        //- interpolated tangent where the secant is negative or above both
+        //- cells' tangents
         tmp<surfaceScalarField> faceStiffness(const volScalarField& c) const;
+
+        //- Whether p_se depends on each cell's onset as much as on c (the
+        //- stiff prepared contacts of settledContacts): the elastic flux is
+        //- then its linearisation by faceStiffness plus an explicit
+        //- remainder (solidMassEqn.H)
+        bool pseDependsOnOnset() const
+        {
+            return contacts_.active() && contacts_.coeffs().stiffOnset;
+        }
 
         const volScalarField& pse() const { return pse_; }
         const volScalarField& psr() const { return psr_; }

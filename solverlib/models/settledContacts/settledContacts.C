@@ -23,6 +23,7 @@ gc::closures::SettledContactParameters readCoeffs(const Foam::dictionary& dict)
     coeffs.restShearFactor =
         dict.lookupOrDefault<Foam::scalar>("rest_shear_factor", coeffs.restShearFactor);
     coeffs.restBySpeed = dict.lookupOrDefault<bool>("rest_speed", coeffs.restBySpeed);
+    coeffs.stiffOnset = dict.lookupOrDefault<bool>("stiff_onset", coeffs.stiffOnset);
     return coeffs;
 }
 
@@ -66,7 +67,8 @@ Foam::settledContacts::settledContacts
         Info<< "Settled contacts: on, c_settled " << coeffs_.cSettled
             << ", dilation_strain " << coeffs_.dilationStrain
             << ", rest_shear_factor " << coeffs_.restShearFactor
-            << ", rest_speed " << coeffs_.restBySpeed << endl;
+            << ", rest_speed " << coeffs_.restBySpeed
+            << ", stiff_onset " << coeffs_.stiffOnset << endl;
     }
 }
 

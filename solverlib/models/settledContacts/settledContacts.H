@@ -103,6 +103,9 @@ public:
 
         //- c* of each cell
         const volScalarField& onset() const { return onset_; }
+
+        //- The option's coefficients
+        const gc::closures::SettledContactParameters& coeffs() const { return coeffs_; }
 };
 
 

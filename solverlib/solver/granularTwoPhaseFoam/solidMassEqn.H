@@ -10,12 +10,20 @@
 // vanLeer01 lets c dip to -1e-30 in loose runs (docs/numerics.md). The
 // optional face-zone compression (packingCompression.H; off by default) is
 // implicit and upwind too.
+// Where p_se also depends on each cell's onset (stiff prepared contacts),
+// the face stiffness is a tangent, and the rest of the elastic flux at the
+// current c is added explicitly: exact once the outer iterations agree.
 {
+    const volScalarField cPse(c*rheology.pse());
+    const surfaceScalarField consolidationMobility
+    (
+        upwind<scalar>(mesh, -fvc::snGrad(cPse)).interpolate(c)*solidFaceMobility
+    );
+    const surfaceScalarField stiffness(rheology.faceStiffness(c));
     const surfaceScalarField consolidationDiffusivity
     (
         "consolidationDiffusivity",
-        upwind<scalar>(mesh, -fvc::snGrad(c*rheology.pse())).interpolate(c)
-       *solidFaceMobility*rheology.faceStiffness(c)
+        consolidationMobility*stiffness
     );
 
     fvScalarMatrix cEqn
@@ -24,6 +32,14 @@
       + fvm::div(phisNonElastic, c)
       - fvm::laplacian(consolidationDiffusivity, c)
     );
+    if (rheology.pseDependsOnOnset())
+    {
+        cEqn -= fvc::div
+        (
+            consolidationMobility
+           *(fvc::snGrad(cPse) - stiffness*fvc::snGrad(c))*mesh.magSf()
+        );
+    }
     if (compression.active())
     {
         cEqn += compression.div(c, Us);

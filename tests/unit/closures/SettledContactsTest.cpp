@@ -18,8 +18,8 @@ const cl::SettledContactParameters kDefaults;
 
 TEST(SettledContacts, OnsetAtCoIsEquation13ToTheLastBit) {
     for (double c : {0.3, 0.55, 0.5512, 0.58, 0.63}) {
-        EXPECT_EQ(cl::settledElasticPressure(c, kTable1.c0, kTable1), cl::elasticPressure(c, kTable1));
-        EXPECT_EQ(cl::settledElasticPressureDerivative(c, kTable1.c0, kTable1),
+        EXPECT_EQ(cl::settledElasticPressure(c, kTable1.c0, kDefaults, kTable1), cl::elasticPressure(c, kTable1));
+        EXPECT_EQ(cl::settledElasticPressureDerivative(c, kTable1.c0, kDefaults, kTable1),
                   cl::elasticPressureDerivative(c, kTable1));
     }
 }
@@ -27,12 +27,12 @@ TEST(SettledContacts, OnsetAtCoIsEquation13ToTheLastBit) {
 TEST(SettledContacts, PressureStartsAtTheSettledConcentration) {
     // Settled at 0.50: no pressure there, and 0.503 carries what 0.553 does
     // under Eq. (13), a few hundred pascals: the weight of a centimetre deposit
-    EXPECT_EQ(cl::settledElasticPressure(0.50, 0.50, kTable1), 0.0);
-    EXPECT_EQ(cl::settledElasticPressure(0.49, 0.50, kTable1), 0.0);
-    EXPECT_NEAR(cl::settledElasticPressure(0.503, 0.50, kTable1), cl::elasticPressure(0.553, kTable1),
+    EXPECT_EQ(cl::settledElasticPressure(0.50, 0.50, kDefaults, kTable1), 0.0);
+    EXPECT_EQ(cl::settledElasticPressure(0.49, 0.50, kDefaults, kTable1), 0.0);
+    EXPECT_NEAR(cl::settledElasticPressure(0.503, 0.50, kDefaults, kTable1), cl::elasticPressure(0.553, kTable1),
                 1e-9 * cl::elasticPressure(0.553, kTable1));
-    EXPECT_GT(cl::settledElasticPressure(0.503, 0.50, kTable1), 0.0);
-    EXPECT_NEAR(cl::settledElasticPressureDerivative(0.51, 0.50, kTable1),
+    EXPECT_GT(cl::settledElasticPressure(0.503, 0.50, kDefaults, kTable1), 0.0);
+    EXPECT_NEAR(cl::settledElasticPressureDerivative(0.51, 0.50, kDefaults, kTable1),
                 cl::elasticPressureDerivative(0.56, kTable1), 1e-6);
 }
 
@@ -102,12 +102,38 @@ TEST(SettledContacts, PreparedOnsetCarriesTheLoadAtThePreparedPacking) {
     // carried by an excess of 4.4e-3 over the onset instead of the 0.03 over c_o
     // that gives Eq. (13) 2.6e5 Pa
     const double load = (2500 - 1010) * 9.81 * 0.58 * 0.042;
-    const double onset = cl::preparedOnset(0.58, load, kTable1);
-    EXPECT_NEAR(cl::settledElasticPressure(0.58, onset, kTable1), load, 1e-9 * load);
+    const double onset = cl::preparedOnset(0.58, load, kDefaults, kTable1);
+    EXPECT_NEAR(cl::settledElasticPressure(0.58, onset, kDefaults, kTable1), load, 1e-9 * load);
     EXPECT_NEAR(0.58 - onset, 4.4e-3, 1e-4);
     EXPECT_GT(cl::elasticPressure(0.58, kTable1), 2.5e5);
     // No load: the onset is the packing itself
-    EXPECT_NEAR(cl::preparedOnset(0.58, 0.0, kTable1), 0.58, 1e-12);
+    EXPECT_NEAR(cl::preparedOnset(0.58, 0.0, kDefaults, kTable1), 0.58, 1e-12);
+}
+
+TEST(SettledContacts, StiffOnsetCarriesTheLoadWithTheStiffnessOfEquation13AtC) {
+    // The same column: Eq. (13)'s increment from the onset carries the 356 Pa
+    // with Eq. (13)'s slope at 0.58, 3e7 Pa, by an excess of about 1.2e-5
+    // instead of the 4.4e-3 of the shifted law, whose slope there is 2.8e5
+    cl::SettledContactParameters stiff;
+    stiff.stiffOnset = true;
+    const double load = (2500 - 1010) * 9.81 * 0.58 * 0.042;
+    const double onset = cl::preparedOnset(0.58, load, stiff, kTable1);
+    EXPECT_NEAR(cl::settledElasticPressure(0.58, onset, stiff, kTable1), load, 1e-6 * load);
+    EXPECT_NEAR(0.58 - onset, load / cl::elasticPressureDerivative(0.58, kTable1), 1e-7);
+    EXPECT_NEAR(0.58 - onset, 1.2e-5, 1e-6);
+    EXPECT_EQ(cl::settledElasticPressureDerivative(0.58, onset, stiff, kTable1),
+              cl::elasticPressureDerivative(0.58, kTable1));
+    const double shifted = cl::preparedOnset(0.58, load, kDefaults, kTable1);
+    EXPECT_GT(cl::elasticPressureDerivative(0.58, kTable1),
+              50 * cl::settledElasticPressureDerivative(0.58, shifted, kDefaults, kTable1));
+    // No contact below the onset; at c_o and below it, the laws of settled contacts
+    EXPECT_EQ(cl::settledElasticPressure(onset - 1e-6, onset, stiff, kTable1), 0.0);
+    EXPECT_EQ(cl::settledElasticPressureDerivative(onset - 1e-6, onset, stiff, kTable1), 0.0);
+    for (double c : {0.3, 0.55, 0.58}) {
+        EXPECT_EQ(cl::settledElasticPressure(c, kTable1.c0, stiff, kTable1), cl::elasticPressure(c, kTable1));
+    }
+    EXPECT_EQ(cl::settledElasticPressure(0.503, 0.50, stiff, kTable1),
+              cl::settledElasticPressure(0.503, 0.50, kDefaults, kTable1));
 }
 
 TEST(SettledContacts, OnlyAPackingDenserThanItsBedNeedsDilates) {

@@ -278,6 +278,31 @@ TEST(CaseWriter, EndsTheRunOnceTheDepositIsAtRestWhenAsked) {
     EXPECT_NE(errorOf(dense, {"rest_distance=0"}).find("time.rest_distance"), std::string::npos);
 }
 
+TEST(CaseWriter, StiffOnsetPreparesTheColumnForEquation13sIncrement) {
+    const auto dense = kCases / "case3-dense.ini";
+    EXPECT_NE(gc::caseFiles(gc::readCaseSpec(dense, {})).at("constant/granularProperties").find("stiff_onset no;"),
+              std::string::npos)
+        << "off by default";
+    auto spec = gc::readCaseSpec(dense, {"settled_contacts.active=1", "dilation_strain=3", "stiff_onset=1"});
+    const auto onset = gc::preparedOnsets(spec);
+    // The law the solver reads: Eq. (13)'s increment from each onset carries
+    // the packing above the cell's centre, 41 mm of it at the bed, 1 mm in the top row
+    auto contacts = spec.settledContacts.coeffs;
+    contacts.stiffOnset = true;
+    const double weight = (2500.0 - 1010.0) * 9.81 * 0.58;
+    EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[0], contacts, spec.model), weight * 0.041, 1e-6);
+    EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[150 * 20 + 29], contacts, spec.model),
+                weight * 0.001, 1e-6);
+    EXPECT_GT(onset[0], 0.5799) << "a compression of about 1e-5, not the shifted law's 4e-3";
+    EXPECT_DOUBLE_EQ(onset[30], spec.model.c0);
+    EXPECT_NE(gc::caseFiles(spec).at("constant/granularProperties").find("stiff_onset yes;"), std::string::npos);
+    // Without prepared contacts there is nothing for it to stiffen
+    EXPECT_NE(errorOf(dense, {"settled_contacts.active=1", "stiff_onset=1"})
+                  .find("settled_contacts.stiff_onset = 1 is out of range: allowed 0, or 1 with "
+                        "settled_contacts.dilation_strain > 0"),
+              std::string::npos);
+}
+
 TEST(CaseWriter, ShearDilationStartsTheColumnFromItsPreparedContacts) {
     const auto dense = kCases / "case3-dense.ini";
     EXPECT_EQ(gc::caseFiles(gc::readCaseSpec(dense, {})).count("0/cContactOnset"), 0u) << "off by default";
@@ -287,8 +312,8 @@ TEST(CaseWriter, ShearDilationStartsTheColumnFromItsPreparedContacts) {
     // Each column cell's contacts carry the 0.58 packing above its centre: at
     // the bed 41 mm of it, in the top row 1 mm; beside the column, c_o
     const double weight = (2500.0 - 1010.0) * 9.81 * 0.58;
-    EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[0], spec.model), weight * 0.041, 1e-6);
-    EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[150 * 20 + 29], spec.model), weight * 0.001, 1e-6);
+    EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[0], spec.settledContacts.coeffs, spec.model), weight * 0.041, 1e-6);
+    EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[150 * 20 + 29], spec.settledContacts.coeffs, spec.model), weight * 0.001, 1e-6);
     EXPECT_DOUBLE_EQ(onset[30], spec.model.c0);          // x = 6.1 cm
     EXPECT_DOUBLE_EQ(onset[150 * 21], spec.model.c0);    // y = 4.3 cm
     const auto files = gc::caseFiles(spec);

@@ -108,10 +108,12 @@ std::vector<double> preparedOnsets(const CaseSpec& s) {
     // The submerged weight of the grains above a cell's centre, per unit area
     const double weight = (s.material.rhoS - s.material.rhoF) * s.material.g * g.ci;
     const bool dilatant = closures::dilatantPacking(g.ci, weight * g.columnHeight, s.model);
+    auto contacts = s.settledContacts.coeffs;
+    contacts.stiffOnset = s.settledContacts.stiffOnset == 1;
     return cellByCell(s, [&](double i, double j) {
         const double x = i * s.cellSize, y = j * s.cellSize;
         const bool inColumn = dilatant && x < g.columnWidth && y < g.columnHeight;
-        return inColumn ? closures::preparedOnset(g.ci, weight * (g.columnHeight - y), s.model) : s.model.c0;
+        return inColumn ? closures::preparedOnset(g.ci, weight * (g.columnHeight - y), contacts, s.model) : s.model.c0;
     });
 }
 
@@ -257,7 +259,7 @@ std::string granularProperties(const CaseSpec& s) {
         "D_small     {:.10g};\nnu_max      {:.10g};\nc_gap       {:.10g};\nc_residual  {:.10g};\n"
         "packing_compression       {:.10g};\npacking_compression_cells {};\n\n"
         "settledContacts\n{{\n    active      {};\n    c_settled   {:.10g};\n"
-        "    dilation_strain {:.10g};\n    rest_shear_factor {:.10g};\n    rest_speed  {};\n}}\n\n"
+        "    dilation_strain {:.10g};\n    rest_shear_factor {:.10g};\n    rest_speed  {};\n    stiff_onset {};\n}}\n\n"
         "filmFriction\n{{\n    active      {};\n}}\n",
         s.material.rhoF, s.material.nuF, s.material.rhoS, s.material.d, m.a, m.b, m.I0, m.eta1,
         m.eta2, m.c0, m.cc, m.crcp, m.K, m.chi, m.Ce3, m.sigmaC, type, type, m.tauP.n, m.tauP.aE,
@@ -265,7 +267,8 @@ std::string granularProperties(const CaseSpec& s) {
         r.DSmall, r.nuMax, r.cGap, r.cResidual, r.packingCompression, r.packingCompressionCells,
         foamSwitch(s.settledContacts.active), s.settledContacts.coeffs.cSettled,
         s.settledContacts.coeffs.dilationStrain, s.settledContacts.coeffs.restShearFactor,
-        foamSwitch(s.settledContacts.restSpeed), foamSwitch(s.filmFriction.active));
+        foamSwitch(s.settledContacts.restSpeed), foamSwitch(s.settledContacts.stiffOnset),
+        foamSwitch(s.filmFriction.active));
 }
 
 // Launder-Sharma: k = epsilon tilde = 0 on no-slip walls (small values, as

@@ -64,6 +64,7 @@ struct CaseSpec {
     struct SettledContacts {
         int active = 0;
         int restSpeed = 0;  // 1: grains moving faster than F w(c) are not at rest (rest_speed)
+        int stiffOnset = 0;  // 1: a packing above c_o carries Eq. (13)'s increment from c* (stiff_onset)
         closures::SettledContactParameters coeffs;  // c_settled, dilation_strain; closures::validate
     } settledContacts;
     // The Coulomb friction of grains resting in cells below c_o (docs/numerics.md,

@@ -192,6 +192,13 @@ const std::vector<NumericKey> kNumericKeys = {
          "1: grains moving over the bed faster than rest_shear_factor w(c) are not at rest either; 0: the "
          "shear alone decides",
          "granularProperties: rest_speed"},
+        {"settled_contacts.stiff_onset", GC_FIELD(settledContacts.stiffOnset),
+         when([](const CaseSpec& s, double v) { return v == 0 || s.settledContacts.coeffs.dilationStrain > 0; },
+              "0, or 1 with settled_contacts.dilation_strain > 0"),
+         Kind::Switch,
+         "1: a packing above c_o carries Eq. (13)'s increment from its onset, with Eq. (13)'s stiffness at c; "
+         "0: Eq. (13) shifted to start at the onset",
+         "granularProperties: stiff_onset"},
         {"film_friction.active", GC_FIELD(filmFriction.active), {}, Kind::Switch,
          "1: grains resting in cells below c_o carry the Coulomb friction of their load (Eq. (17) at a free "
          "surface); 0: none below c_o, Eqs. (13)-(17) on the cell averages as written",
