@@ -20,7 +20,9 @@
 // the tank's water lets it. A packing at rest keeps the packing it was
 // prepared with; it dilates where it is sheared. With the option the
 // case starts from c* = preparedOnset (each cell's contacts carry the
-// grains above it) and c* relaxes to c_o with the shear strain.
+// grains above it) and c* relaxes to c_o with the shear strain. With
+// stiffOnset those contacts carry Eq. (13)'s increment from c*, as stiff
+// as the packing, where the shifted law is a hundredth as stiff.
 #pragma once
 
 #include "Parameters.hpp"

@@ -19,7 +19,10 @@ Description
     With dilation_strain > 0, a packing prepared above c_o starts from the
     c* written into 0/cContactOnset by `collapse generate` (its contacts
     carrying the grains above it) and keeps it until sheared: c* relaxes to
-    c_o over that shear strain (shear dilation, docs/physics.md).
+    c_o over that shear strain (shear dilation, docs/physics.md). With
+    stiff_onset, such a cell carries Eq. (13)'s increment from c*,
+    p_se(c) - p_se(c*), with the stiffness Eq. (13) has at c (stiff
+    prepared contacts, docs/physics.md).
 
     c* is a history: it is written with the fields when the option is on
     and read back on a restart (c_o where absent).
@@ -34,6 +37,7 @@ Usage
         dilation_strain 0.3; // optional, 0 (off) by default
         rest_shear_factor 30; // optional, 1 by default
         rest_speed  yes;    // optional, no by default
+        stiff_onset yes;    // optional, no by default; with dilation_strain
     }
     \endverbatim
 
