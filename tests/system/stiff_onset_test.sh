@@ -5,10 +5,10 @@
 # runs. Its contacts carry its weight by a compression of about 1e-5, so
 # the c p_se of two neighbouring cells is no one function of c and their
 # secant can take any sign; with the secant as the face stiffness this run
-# stopped at 0.097 s on c > c_c (on 2 ranks). Here no row compacts, the column keeps
-# its packing and its top (Eq. (13) from c_o would dilate it to 0.565 by
-# 0.5 s, dense_smoke_test.sh), its bed is under suction, and solid mass is
-# conserved.
+# stopped at 0.097 s on c > c_c (on 2 ranks). Here no row compacts, the
+# column keeps its packing and its top (Eq. (13) from c_o would dilate it
+# to 0.565 by 0.5 s, dense_smoke_test.sh), its bed is under suction, and
+# solid mass is conserved.
 # Usage: stiff_onset_test.sh <case3-dense spec> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/../lib.sh"

@@ -43,11 +43,13 @@ Foam::scalar secantStiffness
     return Foam::mag(dc) > 1e-9 ? (cN*pseN - cO*pseO)/dc : tangent;
 }
 
-// The secant where it lies between 0 and the larger of the two cells'
-// tangents, as it does wherever c p_se is one increasing function of c
-// across the face; the interpolated tangent elsewhere
-Foam::scalar boundedSecantStiffness
+// The face stiffness: the secant; bounded, only where it lies between 0
+// and the larger of the two cells' tangents, as it does wherever c p_se is
+// one increasing function of c across the face, and the interpolated
+// tangent elsewhere
+Foam::scalar faceSecant
 (
+    const bool bounded,
     const Foam::scalar cO,
     const Foam::scalar pseO,
     const Foam::scalar cN,
@@ -57,7 +59,7 @@ Foam::scalar boundedSecantStiffness
 )
 {
     const Foam::scalar secant = secantStiffness(cO, pseO, cN, pseN, tangent);
-    return secant >= 0 && secant <= largestTangent ? secant : tangent;
+    return !bounded || (secant >= 0 && secant <= largestTangent) ? secant : tangent;
 }
 
 //- filmFriction { active yes|no; } in dict; on when absent
@@ -285,13 +287,11 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::faceStiffness
     {
         const label o = owner[facei];
         const label n = neighbour[facei];
-        stiffness[facei] = bounded
-          ? boundedSecantStiffness
-            (
-                c[o], pse_[o], c[n], pse_[n], stiffness[facei],
-                max(cPsePrime_[o], cPsePrime_[n])
-            )
-          : secantStiffness(c[o], pse_[o], c[n], pse_[n], stiffness[facei]);
+        stiffness[facei] = faceSecant
+        (
+            bounded, c[o], pse_[o], c[n], pse_[n], stiffness[facei],
+            max(cPsePrime_[o], cPsePrime_[n])
+        );
     }
 
     // Processor faces are interior faces too: the same secant, with the
@@ -311,16 +311,11 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::faceStiffness
         scalarField& patchStiffness = stiffness.boundaryFieldRef()[patchi];
         forAll(patchStiffness, facei)
         {
-            patchStiffness[facei] = bounded
-              ? boundedSecantStiffness
-                (
-                    cO[facei], pO[facei], cN[facei], pN[facei], patchStiffness[facei],
-                    max(tO[facei], tN[facei])
-                )
-              : secantStiffness
-                (
-                    cO[facei], pO[facei], cN[facei], pN[facei], patchStiffness[facei]
-                );
+            patchStiffness[facei] = faceSecant
+            (
+                bounded, cO[facei], pO[facei], cN[facei], pN[facei],
+                patchStiffness[facei], max(tO[facei], tN[facei])
+            );
         }
     }
     return tstiffness;

@@ -283,12 +283,12 @@ TEST(CaseWriter, StiffOnsetPreparesTheColumnForEquation13sIncrement) {
     EXPECT_NE(gc::caseFiles(gc::readCaseSpec(dense, {})).at("constant/granularProperties").find("stiff_onset no;"),
               std::string::npos)
         << "off by default";
-    auto spec = gc::readCaseSpec(dense, {"settled_contacts.active=1", "dilation_strain=3", "stiff_onset=1"});
+    const auto spec = gc::readCaseSpec(dense, {"settled_contacts.active=1", "dilation_strain=3", "stiff_onset=1"});
     const auto onset = gc::preparedOnsets(spec);
     // The law the solver reads: Eq. (13)'s increment from each onset carries
     // the packing above the cell's centre, 41 mm of it at the bed, 1 mm in the top row
-    auto contacts = spec.settledContacts.coeffs;
-    contacts.stiffOnset = true;
+    const auto contacts = gc::settledContactParameters(spec);
+    ASSERT_TRUE(contacts.stiffOnset);
     const double weight = (2500.0 - 1010.0) * 9.81 * 0.58;
     EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[0], contacts, spec.model), weight * 0.041, 1e-6);
     EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[150 * 20 + 29], contacts, spec.model),

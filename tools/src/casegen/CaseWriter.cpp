@@ -108,8 +108,7 @@ std::vector<double> preparedOnsets(const CaseSpec& s) {
     // The submerged weight of the grains above a cell's centre, per unit area
     const double weight = (s.material.rhoS - s.material.rhoF) * s.material.g * g.ci;
     const bool dilatant = closures::dilatantPacking(g.ci, weight * g.columnHeight, s.model);
-    auto contacts = s.settledContacts.coeffs;
-    contacts.stiffOnset = s.settledContacts.stiffOnset == 1;
+    const auto contacts = settledContactParameters(s);
     return cellByCell(s, [&](double i, double j) {
         const double x = i * s.cellSize, y = j * s.cellSize;
         const bool inColumn = dilatant && x < g.columnWidth && y < g.columnHeight;

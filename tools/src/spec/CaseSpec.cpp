@@ -164,6 +164,13 @@ void validate(const CaseSpec& s, const std::string& where) {
 
 }  // namespace
 
+closures::SettledContactParameters settledContactParameters(const CaseSpec& spec) {
+    auto contacts = spec.settledContacts.coeffs;
+    contacts.restBySpeed = spec.settledContacts.restSpeed == 1;
+    contacts.stiffOnset = spec.settledContacts.stiffOnset == 1;
+    return contacts;
+}
+
 bool isMultiple(double length, double cell) {
     const double n = length / cell;
     return std::abs(n - std::round(n)) < 1e-6 * n;

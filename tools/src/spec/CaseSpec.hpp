@@ -104,6 +104,10 @@ struct SpecKey {
 };
 const std::vector<SpecKey>& specKeys();
 
+// The settled-contact coefficients the solver reads from the case: the
+// spec's, with its rest_speed and stiff_onset switches applied.
+closures::SettledContactParameters settledContactParameters(const CaseSpec& spec);
+
 // Whether `length` is a whole number of cells of size `cell` (to 1e-6 of a cell).
 bool isMultiple(double length, double cell);
 
