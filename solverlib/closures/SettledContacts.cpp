@@ -20,6 +20,13 @@ void validate(const SettledContactParameters& s, const ModelParameters& p) {
     if (!(s.restShearFactor > 0.0)) {
         throw ParameterError("rest_shear_factor", s.restShearFactor, "> 0");
     }
+    if (!(s.restLateralRatio > 0.0 && s.restLateralRatio <= 1.0)) {
+        throw ParameterError("rest_lateral_ratio", s.restLateralRatio, "in (0, 1] (1: isotropic)");
+    }
+    if (s.restLateralRatio < 1.0 && !(s.dilationStrain > 0.0)) {
+        throw ParameterError("rest_lateral_ratio", s.restLateralRatio,
+                             "1 without a dilation strain (no prepared packing to carry it)");
+    }
 }
 
 double restShearRate(double ws, double n, double c, double d) {
@@ -34,6 +41,16 @@ double contactOnset(double previous, double c, double motion, double Drest,
                     const SettledContactParameters& s, const ModelParameters& p) {
     if (motion >= s.restShearFactor * Drest || c < s.cSettled) return p.c0;
     return std::min(previous, c);
+}
+
+double shearedLateralRatio(double previous, double strain, const SettledContactParameters& s) {
+    return 1.0 - (1.0 - previous) * std::exp(-strain / s.dilationStrain);
+}
+
+double faceLateralShare(double gravityAlignment, double kO, double cpO, double kN, double cpN) {
+    const double load = cpO + cpN;
+    const double K = load > 0.0 ? (kO * cpO + kN * cpN) / load : 1.0;
+    return 1.0 - (1.0 - K) * (1.0 - gravityAlignment);
 }
 
 double preparedOnset(double c, double load, const SettledContactParameters& s, const ModelParameters& p) {

@@ -47,10 +47,17 @@ struct SettledContactParameters {
     // instead of Eq. (13) shifted to start at c* (docs/physics.md, "Stiff
     // prepared contacts"); below c_o the shifted law either way
     bool stiffOnset = false;
+    // The ratio K_0 of the horizontal to the vertical contact pressure of a
+    // prepared packing (the geostatic stress of a packing laid down under
+    // gravity; Jaky's K_0 = 1 - sin(atan(eta_1)) = 0.60 for Table 1), lost
+    // with its prepared contacts; 1: isotropic, as Eq. (13) and the
+    // paper's model have it throughout
+    double restLateralRatio = 1.0;
 };
 
-// Throws ParameterError unless 0 < cSettled < c_o, dilationStrain >= 0 and
-// restShearFactor > 0.
+// Throws ParameterError unless 0 < cSettled < c_o, dilationStrain >= 0,
+// restShearFactor > 0 and 0 < restLateralRatio <= 1 (1 unless
+// dilationStrain > 0).
 void validate(const SettledContactParameters& s, const ModelParameters& p);
 
 // The shear rate below which grains at c are at rest: w_s (1 - c)^n / d
@@ -70,6 +77,21 @@ double restMotionRate(double D, double speed, double d, const SettledContactPara
 // compact).
 double contactOnset(double previous, double c, double motion, double Drest,
                     const SettledContactParameters& s, const ModelParameters& p);
+
+// The ratio of horizontal to vertical contact pressure of a prepared
+// packing after a shear strain D dt, from its previous ratio: it starts at
+// restLateralRatio K_0 and relaxes to 1, the isotropic pressure of Eq. (13),
+// over the strain dilationStrain, as its prepared contacts do
+// (shearedOnset): 1 - (1 - previous) exp(-D dt / dilationStrain).
+double shearedLateralRatio(double previous, double strain, const SettledContactParameters& s);
+
+// The share of grad(c p_se) that a face of unit normal n carries, with
+// (n . g/|g|)^2 = gravityAlignment, between cells of ratios kO, kN under
+// c p_se = cpO, cpN: 1 on faces across gravity; on faces along it the
+// cells' ratios weighted by their c p_se, so that a free face takes the
+// packing's (1 between cells without contacts); between the two on oblique
+// faces, n.(K I + (1 - K) g g).n.
+double faceLateralShare(double gravityAlignment, double kO, double cpO, double kN, double cpN);
 
 // Shear dilation: the onset of a packing prepared at c that carries the
 // load [Pa] by its contacts, c - (c_e(load) - c_o) with c_e the inverse of

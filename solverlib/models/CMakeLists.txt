@@ -10,6 +10,7 @@ add_library(granularCollapseModels SHARED
     settledContacts/settledContacts.C
     granularRheology/granularRheology.C
     granularRheology/granularRheologyFilmFriction.C
+    granularRheology/granularRheologyLateral.C
     particleResponseTime/particleResponseTime/particleResponseTime.C
     particleResponseTime/particleResponseTime/particleResponseTimeNew.C
     particleResponseTime/RichardsonZaki/RichardsonZaki.C

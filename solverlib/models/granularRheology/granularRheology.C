@@ -91,7 +91,8 @@ Foam::granularRheology::granularRheology
     cPsePrime_(cellField(mesh, "cPsePrime", dimPressure)),
     nus_(cellField(mesh, "nus", dimViscosity, IOobject::AUTO_WRITE)),
     film_(mesh, g),
-    filmFrictionActive_(filmFrictionSwitch(dict))
+    filmFrictionActive_(filmFrictionSwitch(dict)),
+    gHat_(g/mag(g))
 {
     Info<< "Solid rheology: D_small " << regularisation_.DSmall << ", nu_max "
         << regularisation_.nuMax << ", c_gap " << regularisation_.cGap
@@ -100,6 +101,20 @@ Foam::granularRheology::granularRheology
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::uniformFaceField
+(
+    const fvMesh& mesh,
+    const word& name,
+    const dimensionedScalar& value
+)
+{
+    return tmp<surfaceScalarField>
+    (
+        new surfaceScalarField(IOobject(name, mesh.time().timeName(), mesh), mesh, value)
+    );
+}
+
 
 void Foam::granularRheology::correct
 (

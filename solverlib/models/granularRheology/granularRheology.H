@@ -30,7 +30,9 @@ Description
     averages as written, with no friction below c_o.
 
     With the settled-contacts option on, Eq. (13) is evaluated from the
-    onset c* at which each cell's grains came to rest (settledContacts).
+    onset c* at which each cell's grains came to rest (settledContacts);
+    with its rest_lateral_ratio K_0 < 1, a prepared packing carries K_0 p_se
+    across gravity until sheared (elasticFaceShare).
 
     Regularisation (docs/numerics.md): D -> sqrt(D^2 + D_small^2) in Eqs.
     (16)-(17), nu_sv capped at nu_max, and c capped at c_c - c_gap in Eq. (16),
@@ -49,6 +51,8 @@ Usage
 
 SourceFiles
     granularRheology.C
+    granularRheologyFilmFriction.C
+    granularRheologyLateral.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -98,6 +102,9 @@ class granularRheology
 
         //- Whether those loads carry the Coulomb friction of Eq. (17)
         const bool filmFrictionActive_;
+
+        //- The direction of gravity
+        const vector gHat_;
 
 
     // Private Member Functions
@@ -151,6 +158,14 @@ class granularRheology
             label patchi,
             scalarField& friction
         ) const;
+
+        //- A face field named name, uniform at value
+        static tmp<surfaceScalarField> uniformFaceField
+        (
+            const fvMesh& mesh,
+            const word& name,
+            const dimensionedScalar& value
+        );
 
         //- Shear rate across a face from the jump of the velocity over it,
         //- deltaCoeff the inverse distance: the jump's part along the face
@@ -215,6 +230,11 @@ public:
         {
             return contacts_.active() && contacts_.coeffs().stiffOnset;
         }
+
+        //- The share of grad(c p_se) each face carries: 1, or with the
+        //- settled contacts' rest_lateral_ratio K_0 < 1, less on faces
+        //- along gravity in prepared packings (granularRheologyLateral.C)
+        tmp<surfaceScalarField> elasticFaceShare(const volScalarField& c) const;
 
         const volScalarField& pse() const { return pse_; }
         const volScalarField& psr() const { return psr_; }

@@ -97,12 +97,7 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::filmFriction
     const volScalarField& L = film_.load();
     tmp<surfaceScalarField> tfriction
     (
-        new surfaceScalarField
-        (
-            IOobject("filmFriction", mesh.time().timeName(), mesh),
-            mesh,
-            dimensionedScalar("filmFriction", dimDynamicViscosity, 0)
-        )
+        uniformFaceField(mesh, "filmFriction", dimensionedScalar("filmFriction", dimDynamicViscosity, 0))
     );
     if (!filmFrictionActive_)
     {

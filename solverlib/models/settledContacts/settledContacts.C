@@ -24,6 +24,8 @@ gc::closures::SettledContactParameters readCoeffs(const Foam::dictionary& dict)
         dict.lookupOrDefault<Foam::scalar>("rest_shear_factor", coeffs.restShearFactor);
     coeffs.restBySpeed = dict.lookupOrDefault<bool>("rest_speed", coeffs.restBySpeed);
     coeffs.stiffOnset = dict.lookupOrDefault<bool>("stiff_onset", coeffs.stiffOnset);
+    coeffs.restLateralRatio =
+        dict.lookupOrDefault<Foam::scalar>("rest_lateral_ratio", coeffs.restLateralRatio);
     return coeffs;
 }
 
@@ -59,8 +61,36 @@ Foam::settledContacts::settledContacts
         mesh,
         dimensionedScalar("c_o", dimless, params.c0),
         zeroGradientFvPatchScalarField::typeName
+    ),
+    lateralRatio_
+    (
+        IOobject
+        (
+            "lateralRatio",
+            mesh.time().timeName(),
+            mesh,
+            anisotropic() ? IOobject::READ_IF_PRESENT : IOobject::NO_READ,
+            anisotropic() ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedScalar("one", dimless, 1),
+        zeroGradientFvPatchScalarField::typeName
     )
 {
+    // A prepared packing starts from its geostatic ratio
+    if (anisotropic() && !lateralRatio_.headerOk())
+    {
+        forAll(lateralRatio_, i)
+        {
+            if (onset_[i] > params_.c0)
+            {
+                lateralRatio_[i] = coeffs_.restLateralRatio;
+            }
+        }
+        lateralRatio_.correctBoundaryConditions();
+    }
+    lateralRatio_.oldTime();
+
     if (active_)
     {
         granularProperties::validateIn(optionDict(dict), coeffs_, params_);
@@ -68,7 +98,8 @@ Foam::settledContacts::settledContacts
             << ", dilation_strain " << coeffs_.dilationStrain
             << ", rest_shear_factor " << coeffs_.restShearFactor
             << ", rest_speed " << coeffs_.restBySpeed
-            << ", stiff_onset " << coeffs_.stiffOnset << endl;
+            << ", stiff_onset " << coeffs_.stiffOnset
+            << ", rest_lateral_ratio " << coeffs_.restLateralRatio << endl;
     }
 }
 
@@ -99,14 +130,21 @@ void Foam::settledContacts::correct
         {
             onset_[i] =
                 gc::closures::shearedOnset(start[i], ci, D[i]*dt, coeffs_, params_);
+            lateralRatio_[i] = gc::closures::shearedLateralRatio
+            (
+                lateralRatio_.oldTime()[i], D[i]*dt, coeffs_
+            );
             continue;
         }
+        lateralRatio_[i] = 1;
         const scalar Drest = gc::closures::restShearRate(ws_, n_, ci, d_);
         const scalar motion = gc::closures::restMotionRate(D[i], mag(Us[i]), d_, coeffs_);
         onset_[i] = gc::closures::contactOnset(onset_[i], ci, motion, Drest, coeffs_, params_);
     }
     onset_.correctBoundaryConditions();
+    lateralRatio_.correctBoundaryConditions();
 }
+
 
 
 // ************************************************************************* //

@@ -24,8 +24,16 @@ Description
     p_se(c) - p_se(c*), with the stiffness Eq. (13) has at c (stiff
     prepared contacts, docs/physics.md).
 
+    With rest_lateral_ratio K_0 < 1 (and dilation_strain > 0), a prepared
+    packing carries K_0 times its contact pressure across gravity, the
+    geostatic stress it was laid down with, where Eq. (13)'s pressure is
+    isotropic; the ratio relaxes to 1 over the dilation strain, as its
+    prepared contacts do (lateralRatio(), a history like c*;
+    docs/physics.md, "Geostatic stress of a prepared packing").
+
     c* is a history: it is written with the fields when the option is on
-    and read back on a restart (c_o where absent).
+    and read back on a restart (c_o where absent); so is the lateral ratio
+    when below 1 (K_0 where c* > c_o, 1 elsewhere, where absent).
 
 Usage
     In constant/granularProperties (absent: off):
@@ -38,6 +46,7 @@ Usage
         rest_shear_factor 30; // optional, 1 by default
         rest_speed  yes;    // optional, no by default
         stiff_onset yes;    // optional, no by default; with dilation_strain
+        rest_lateral_ratio 0.6; // optional, 1 (isotropic) by default; with dilation_strain
     }
     \endverbatim
 
@@ -77,6 +86,10 @@ class settledContacts
         //- c*, the onset of each cell's contacts
         volScalarField onset_;
 
+        //- Horizontal over vertical contact pressure: from K_0 in a
+        //- prepared packing towards 1 with its shear strain; 1 elsewhere
+        volScalarField lateralRatio_;
+
 
 public:
 
@@ -107,6 +120,15 @@ public:
 
         //- c* of each cell
         const volScalarField& onset() const { return onset_; }
+
+        //- The ratio of horizontal to vertical contact pressure of each cell
+        const volScalarField& lateralRatio() const { return lateralRatio_; }
+
+        //- Whether any cell's contact pressure is not isotropic
+        bool anisotropic() const
+        {
+            return active_ && coeffs_.restLateralRatio < 1;
+        }
 
         //- The option's coefficients
         const gc::closures::SettledContactParameters& coeffs() const { return coeffs_; }

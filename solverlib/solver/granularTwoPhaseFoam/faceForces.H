@@ -8,11 +8,12 @@ const surfaceScalarField cf("cf", fvc::interpolate(c));
 const surfaceScalarField snGradPdMagSf(fvc::snGrad(p_rgh)*mesh.magSf());
 
 // The elastic part of grad(c p_s), kept apart: solidMassEqn.H treats it
-// implicitly in c
+// implicitly in c. Each face carries its share of it: 1, or K_0 along
+// gravity between grains at rest (granularRheology::elasticFaceShare)
 const surfaceScalarField elasticForces
 (
     "elasticForces",
-    -fvc::snGrad(c*rheology.pse())*mesh.magSf()
+    -rheology.elasticFaceShare(c)*fvc::snGrad(c*rheology.pse())*mesh.magSf()
 );
 
 // Turbulent dispersion on the solid, Eq. (4); the fluid gets the opposite,

@@ -13,11 +13,14 @@
 // Where p_se also depends on each cell's onset (stiff prepared contacts),
 // the face stiffness is a tangent, and the rest of the elastic flux at the
 // current c is added explicitly: exact once the outer iterations agree.
+// The mobility carries each face's share of the elastic force
+// (faceForces.H).
 {
     const volScalarField cPse(c*rheology.pse());
     const surfaceScalarField consolidationMobility
     (
         upwind<scalar>(mesh, -fvc::snGrad(cPse)).interpolate(c)*solidFaceMobility
+       *rheology.elasticFaceShare(c)
     );
     const surfaceScalarField stiffness(rheology.faceStiffness(c));
     const surfaceScalarField consolidationDiffusivity

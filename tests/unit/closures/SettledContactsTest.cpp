@@ -170,3 +170,45 @@ TEST(SettledContacts, ValidatesTheDilationStrain) {
     s.dilationStrain = -0.1;
     EXPECT_THROW(cl::validate(s, kTable1), cl::ParameterError);
 }
+
+TEST(SettledContacts, APreparedPackingLosesItsGeostaticRatioOverTheDilationStrain) {
+    cl::SettledContactParameters s;
+    s.dilationStrain = 3;
+    s.restLateralRatio = 0.6;
+    // Unsheared it keeps K_0; sheared by the dilation strain, 1 - 0.4/e
+    EXPECT_EQ(cl::shearedLateralRatio(0.6, 0.0, s), 0.6);
+    EXPECT_NEAR(cl::shearedLateralRatio(0.6, 3.0, s), 1.0 - 0.4 * std::exp(-1.0), 1e-15);
+    // Two half strains are one whole one: a history, not a function of the step
+    EXPECT_NEAR(cl::shearedLateralRatio(cl::shearedLateralRatio(0.6, 1.5, s), 1.5, s),
+                cl::shearedLateralRatio(0.6, 3.0, s), 1e-15);
+    EXPECT_NEAR(cl::shearedLateralRatio(0.6, 300.0, s), 1.0, 1e-15);
+    // Isotropic stays isotropic, to the last bit
+    EXPECT_EQ(cl::shearedLateralRatio(1.0, 0.7, s), 1.0);
+    EXPECT_NO_THROW(cl::validate(s, kTable1));
+    for (double bad : {0.0, -0.5, 1.2}) {
+        s.restLateralRatio = bad;
+        EXPECT_THROW(cl::validate(s, kTable1), cl::ParameterError) << bad;
+    }
+    s.restLateralRatio = 0.6;
+    s.dilationStrain = 0;
+    EXPECT_THROW(cl::validate(s, kTable1), cl::ParameterError) << "no prepared packing";
+}
+
+TEST(SettledContacts, FacesAcrossGravityCarryTheWholeGradientAndFacesAlongItTheRatioOfTheirLoad) {
+    // A face of vertical normal ((n . g_hat)^2 = 1) carries the weight: all of it
+    EXPECT_EQ(cl::faceLateralShare(1.0, 0.6, 300.0, 0.6, 290.0), 1.0);
+    // A face of horizontal normal inside a prepared packing: K_0
+    EXPECT_DOUBLE_EQ(cl::faceLateralShare(0.0, 0.6, 300.0, 0.6, 290.0), 0.6);
+    // A free face takes the packing's ratio, whichever side it is on
+    EXPECT_DOUBLE_EQ(cl::faceLateralShare(0.0, 0.6, 300.0, 1.0, 0.0), 0.6);
+    EXPECT_DOUBLE_EQ(cl::faceLateralShare(0.0, 1.0, 0.0, 0.6, 300.0), 0.6);
+    // Between a prepared and a sheared packing under the same load: halfway
+    EXPECT_DOUBLE_EQ(cl::faceLateralShare(0.0, 0.6, 200.0, 1.0, 200.0), 0.8);
+    // At 45 deg: n.(K_0 I + (1 - K_0) g g).n = K_0 + (1 - K_0) / 2
+    EXPECT_DOUBLE_EQ(cl::faceLateralShare(0.5, 0.6, 300.0, 0.6, 300.0), 0.8);
+    // Isotropic cells, or no contacts at all: exactly 1, the paper's model bit for bit
+    for (double alignment : {0.0, 0.3, 1.0}) {
+        EXPECT_EQ(cl::faceLateralShare(alignment, 1.0, 300.0, 1.0, 10.0), 1.0);
+        EXPECT_EQ(cl::faceLateralShare(alignment, 1.0, 0.0, 1.0, 0.0), 1.0);
+    }
+}

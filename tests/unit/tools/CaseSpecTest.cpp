@@ -6,6 +6,7 @@
 #include "common/Errors.hpp"
 #include "spec/CaseSpec.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -335,4 +336,28 @@ TEST(CaseWriter, ShearDilationStartsTheColumnFromItsPreparedContacts) {
                         "settled_contacts.active = 1"),
               std::string::npos)
         << errorOf(dense, {"dilation_strain=0.3"});
+}
+
+TEST(CaseWriter, RestLateralRatioReachesTheSolverAndNeedsAPreparedPacking) {
+    const auto dense = kCases / "case3-dense.ini";
+    EXPECT_NE(gc::caseFiles(gc::readCaseSpec(dense, {})).at("constant/granularProperties").find("rest_lateral_ratio 1;"),
+              std::string::npos)
+        << "isotropic by default";
+    const auto spec =
+        gc::readCaseSpec(dense, {"settled_contacts.active=1", "dilation_strain=3", "rest_lateral_ratio=0.6"});
+    EXPECT_NE(gc::caseFiles(spec).at("constant/granularProperties").find("rest_lateral_ratio 0.6;"),
+              std::string::npos);
+    EXPECT_EQ(gc::settledContactParameters(spec).restLateralRatio, 0.6);
+    const auto unprepared = errorOf(dense, {"settled_contacts.active=1", "rest_lateral_ratio=0.6"});
+    EXPECT_NE(unprepared.find("settled_contacts.rest_lateral_ratio = 0.6 is out of range: allowed 1 without a "
+                              "dilation strain"),
+              std::string::npos)
+        << unprepared;
+    for (const char* bad : {"1.5", "0"}) {
+        const auto error = errorOf(dense, {"settled_contacts.active=1", "dilation_strain=3",
+                                           fmt::format("rest_lateral_ratio={}", bad)});
+        EXPECT_NE(error.find(fmt::format("settled_contacts.rest_lateral_ratio = {} is out of range: allowed in (0, 1]", bad)),
+                  std::string::npos)
+            << error;
+    }
 }

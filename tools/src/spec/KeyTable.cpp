@@ -199,6 +199,15 @@ const std::vector<NumericKey> kNumericKeys = {
          "1: a packing above c_o carries Eq. (13)'s increment from its onset, with Eq. (13)'s stiffness at c; "
          "0: Eq. (13) shifted to start at the onset",
          "granularProperties: stiff_onset"},
+        {"settled_contacts.rest_lateral_ratio", GC_FIELD(settledContacts.coeffs.restLateralRatio),
+         when([](const CaseSpec& s, double v) {
+                 return v == 1 || (v > 0 && v < 1 && s.settledContacts.coeffs.dilationStrain > 0);
+             },
+              "1 (isotropic), or in (0, 1) with settled_contacts.dilation_strain > 0"),
+         R,
+         "horizontal over vertical contact pressure of a prepared packing, lost over the dilation strain (K_0; "
+         "Jaky's 1 - sin(atan(eta_1)) = 0.60), not the paper's model; 1: isotropic, Eq. (13)",
+         "granularProperties: rest_lateral_ratio"},
         {"film_friction.active", GC_FIELD(filmFriction.active), {}, Kind::Switch,
          "1: grains resting in cells below c_o carry the Coulomb friction of their load (Eq. (17) at a free "
          "surface); 0: none below c_o, Eqs. (13)-(17) on the cell averages as written",
