@@ -5,7 +5,8 @@
 # column starts from K_0 and keeps it where it is not sheared (its bed under
 # the wall), while the face, where it fails, relaxes towards isotropic;
 # pushing sideways with 0.6 of its pressure, the column holds its face
-# better than the isotropic one; solid mass is conserved.
+# better than the isotropic one; solid mass is conserved; a restart reads
+# the ratio back instead of starting the column from K_0 again.
 # Usage: geostatic_test.sh <case3-dense spec> <work dir>
 set -euo pipefail
 source "$(dirname "$0")/../lib.sh"
@@ -34,3 +35,10 @@ check "K behind the face, sheared [-]" "$(scalar_value "$ratio" 1528)" gt 0.603
 check "K beyond the column [-]" "$(scalar_value "$ratio" 40)" gt 0.99999
 check "L(c=0.1) at 0.5 s [m], the face held" "$(diagnostics_column "$geostatic" 'L(c=0.1)')" lt \
     "$(diagnostics_column "$isotropic" 'L(c=0.1)')"
+
+# Restarted from 0.5 s for 0.02 s: the sheared cell goes on from its ratio
+sed -i 's/^startFrom .*/startFrom latestTime;/; s/^endTime .*/endTime 0.52;/; s/^writeInterval .*/writeInterval 0.02;/' \
+    "$geostatic/system/controlDict"
+(cd "$geostatic" && granularTwoPhaseFoam > log.restart 2>&1) || { tail -40 "$geostatic/log.restart"; exit 1; }
+check "K behind the face after the restart [-]" "$(scalar_value "$geostatic/0.52/lateralRatio" 1528)" gt \
+    "$(scalar_value "$ratio" 1528)"

@@ -89,7 +89,10 @@ Foam::settledContacts::settledContacts
         }
         lateralRatio_.correctBoundaryConditions();
     }
-    lateralRatio_.oldTime();
+    if (anisotropic())
+    {
+        lateralRatio_.oldTime();
+    }
 
     if (active_)
     {
@@ -123,6 +126,10 @@ void Foam::settledContacts::correct
     const scalarField& start =
         dilation ? onset_.oldTime().primitiveField() : onset_.primitiveField();
     const scalar dt = onset_.mesh().time().deltaTValue();
+    // So is the lateral ratio, which decays with the same strain
+    const bool lateral = anisotropic();
+    const scalarField& lateralStart =
+        lateral ? lateralRatio_.oldTime().primitiveField() : lateralRatio_.primitiveField();
     forAll(onset_, i)
     {
         const scalar ci = max(c[i], scalar(0));
@@ -130,10 +137,11 @@ void Foam::settledContacts::correct
         {
             onset_[i] =
                 gc::closures::shearedOnset(start[i], ci, D[i]*dt, coeffs_, params_);
-            lateralRatio_[i] = gc::closures::shearedLateralRatio
-            (
-                lateralRatio_.oldTime()[i], D[i]*dt, coeffs_
-            );
+            if (lateral)
+            {
+                lateralRatio_[i] =
+                    gc::closures::shearedLateralRatio(lateralStart[i], D[i]*dt, coeffs_);
+            }
             continue;
         }
         lateralRatio_[i] = 1;
@@ -144,7 +152,6 @@ void Foam::settledContacts::correct
     onset_.correctBoundaryConditions();
     lateralRatio_.correctBoundaryConditions();
 }
-
 
 
 // ************************************************************************* //
