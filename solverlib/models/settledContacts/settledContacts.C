@@ -77,20 +77,21 @@ Foam::settledContacts::settledContacts
         zeroGradientFvPatchScalarField::typeName
     )
 {
-    // A prepared packing starts from its geostatic ratio
-    if (anisotropic() && !lateralRatio_.headerOk())
-    {
-        forAll(lateralRatio_, i)
-        {
-            if (onset_[i] > params_.c0)
-            {
-                lateralRatio_[i] = coeffs_.restLateralRatio;
-            }
-        }
-        lateralRatio_.correctBoundaryConditions();
-    }
+    // A prepared packing starts from its geostatic ratio; the ratio is
+    // decayed from the step's start, so its old time is kept
     if (anisotropic())
     {
+        if (!lateralRatio_.headerOk())
+        {
+            forAll(lateralRatio_, i)
+            {
+                if (onset_[i] > params_.c0)
+                {
+                    lateralRatio_[i] = coeffs_.restLateralRatio;
+                }
+            }
+            lateralRatio_.correctBoundaryConditions();
+        }
         lateralRatio_.oldTime();
     }
 
@@ -144,13 +145,19 @@ void Foam::settledContacts::correct
             }
             continue;
         }
-        lateralRatio_[i] = 1;
+        if (lateral)
+        {
+            lateralRatio_[i] = 1;
+        }
         const scalar Drest = gc::closures::restShearRate(ws_, n_, ci, d_);
         const scalar motion = gc::closures::restMotionRate(D[i], mag(Us[i]), d_, coeffs_);
         onset_[i] = gc::closures::contactOnset(onset_[i], ci, motion, Drest, coeffs_, params_);
     }
     onset_.correctBoundaryConditions();
-    lateralRatio_.correctBoundaryConditions();
+    if (lateral)
+    {
+        lateralRatio_.correctBoundaryConditions();
+    }
 }
 
 

@@ -8,8 +8,9 @@ const surfaceScalarField cf("cf", fvc::interpolate(c));
 const surfaceScalarField snGradPdMagSf(fvc::snGrad(p_rgh)*mesh.magSf());
 
 // The elastic part of grad(c p_s), kept apart: solidMassEqn.H treats it
-// implicitly in c. Each face carries its share of it: 1, or K_0 along
-// gravity between grains at rest (granularRheology::elasticFaceShare)
+// implicitly in c. Each face carries its share of it: 1, or less along
+// gravity in a prepared packing that keeps its geostatic ratio K
+// (granularRheology::elasticFaceShare)
 const surfaceScalarField elasticForces
 (
     "elasticForces",
