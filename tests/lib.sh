@@ -21,6 +21,21 @@ mesh_case() {
     fi
 }
 
+# prepared_column <case3-dense spec> <case dir> [collapse generate options]:
+# Case 3's column, meshed, with the dense deposit's long-run settings
+# (settled contacts with shear dilation from a lone grain's rest test and
+# rest_speed, stiff prepared contacts, the face-zone compression over one
+# cell, docs/numerics.md "Stiff prepared contacts")
+prepared_column() {
+    local spec=$1 dir=$2
+    shift 2
+    generate_case "$spec" "$dir" --set settled_contacts.active=1 --set settled_contacts.dilation_strain=3 \
+        --set settled_contacts.rest_shear_factor=30 --set settled_contacts.rest_speed=1 \
+        --set settled_contacts.stiff_onset=1 --set regularisation.packing_compression=10 \
+        --set regularisation.packing_compression_cells=1 "$@"
+    mesh_case "$dir"
+}
+
 # run_solver <case>: granularTwoPhaseFoam, failing with the tail of its log
 run_solver() {
     (cd "$1" && granularTwoPhaseFoam > log.solver 2>&1) || { tail -40 "$1/log.solver"; return 1; }

@@ -27,6 +27,13 @@ void validate(const SettledContactParameters& s, const ModelParameters& p) {
         throw ParameterError("rest_lateral_ratio", s.restLateralRatio,
                              "1 without a dilation strain (no prepared packing to carry it)");
     }
+    if (!(s.peakFriction >= 0.0)) {
+        throw ParameterError("peak_friction", s.peakFriction, ">= 0 (0: off)");
+    }
+    if (s.peakFriction > 0.0 && !(s.dilationStrain > 0.0)) {
+        throw ParameterError("peak_friction", s.peakFriction,
+                             "0 without a dilation strain (no prepared packing to carry it)");
+    }
 }
 
 double restShearRate(double ws, double n, double c, double d) {
@@ -51,6 +58,10 @@ double faceLateralShare(double gravityAlignment, double kO, double cpO, double k
     const double load = cpO + cpN;
     const double K = load > 0.0 ? (kO * cpO + kN * cpN) / load : 1.0;
     return 1.0 - (1.0 - K) * (1.0 - gravityAlignment);
+}
+
+double peakFriction(double onset, const SettledContactParameters& s, const ModelParameters& p) {
+    return s.peakFriction * std::max(onset - p.c0, 0.0);
 }
 
 double preparedOnset(double c, double load, const SettledContactParameters& s, const ModelParameters& p) {

@@ -53,11 +53,15 @@ struct SettledContactParameters {
     // with its prepared contacts; 1: isotropic, as Eq. (13) and the
     // paper's model have it throughout
     double restLateralRatio = 1.0;
+    // K_p of the peak friction K_p (c* - c_o) that a prepared packing adds
+    // to eta(I) of Eq. (14) until it has dilated (Pailha and Pouliquen's
+    // dilatancy angle, tan psi = K_p (c - c_eq), K_p about 4); 0: off
+    double peakFriction = 0.0;
 };
 
 // Throws ParameterError unless 0 < cSettled < c_o, dilationStrain >= 0,
-// restShearFactor > 0 and 0 < restLateralRatio <= 1 (1 unless
-// dilationStrain > 0).
+// restShearFactor > 0, 0 < restLateralRatio <= 1 (1 unless
+// dilationStrain > 0) and peakFriction >= 0 (0 unless dilationStrain > 0).
 void validate(const SettledContactParameters& s, const ModelParameters& p);
 
 // The shear rate below which grains at c are at rest: w_s (1 - c)^n / d
@@ -92,6 +96,13 @@ double shearedLateralRatio(double previous, double strain, const SettledContactP
 // packing's (1 between cells without contacts); between the two on oblique
 // faces, n.(K I + (1 - K) g g).n.
 double faceLateralShare(double gravityAlignment, double kO, double cpO, double kN, double cpN);
+
+// The friction a packing whose contacts set in at c* adds to eta(I) of
+// Eq. (14): K_p (c* - c_o) above c_o, the peak strength of a packing
+// denser than the critical state; it falls to 0 as the prepared onset
+// relaxes to c_o with the shear strain (shearedOnset), as the packing
+// dilates. 0 at and below c_o.
+double peakFriction(double onset, const SettledContactParameters& s, const ModelParameters& p);
 
 // Shear dilation: the onset of a packing prepared at c that carries the
 // load [Pa] by its contacts, c - (c_e(load) - c_o) with c_e the inverse of

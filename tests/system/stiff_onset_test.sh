@@ -13,12 +13,7 @@
 set -euo pipefail
 source "$(dirname "$0")/../lib.sh"
 case_dir=$2/stiff-onset
-generate_case "$1" "$case_dir" --set mesh.cell_size=0.001 --set time.end=0.15 --set write_interval=0.15 \
-    --set settled_contacts.active=1 --set settled_contacts.dilation_strain=3 \
-    --set settled_contacts.rest_shear_factor=30 --set settled_contacts.rest_speed=1 \
-    --set settled_contacts.stiff_onset=1 --set regularisation.packing_compression=10 \
-    --set regularisation.packing_compression_cells=1
-mesh_case "$case_dir"
+prepared_column "$1" "$case_dir" --set mesh.cell_size=0.001 --set time.end=0.15 --set write_interval=0.15
 run_solver "$case_dir"
 
 check "relative solid mass change" "$(solid_mass_change "$case_dir")" lt 1e-5

@@ -140,7 +140,7 @@ void Foam::granularRheology::correct
         cPsePrime_[i] = pse_[i]
           + ci*cl::settledElasticPressureDerivative(ci, onset[i], contacts_.coeffs(), params_);
         psr_[i] = rheologicalPressure(ci, D[i]);
-        nus_[i] = viscosity(ci, pse_[i], psr_[i], D[i]);
+        nus_[i] = viscosity(ci, pse_[i], psr_[i], D[i], peakFriction(onset[i]));
     }
     pse_.correctBoundaryConditions();
     psr_.correctBoundaryConditions();
@@ -182,6 +182,7 @@ void Foam::granularRheology::correctWallViscosity
         const vectorField slip(UsWall.patchInternalField() - UsWall);
         const scalarField& deltaCoeffs = UsWall.patch().deltaCoeffs();
         const scalarField cWall(c.boundaryField()[patchi].patchInternalField());
+        const scalarField onsetWall(contacts_.onset().boundaryField()[patchi].patchInternalField());
         const scalarField pseWall(wallElasticPressure(c, patchi));
         scalarField& nusWall = nus_.boundaryFieldRef()[patchi];
         forAll(nusWall, facei)
@@ -190,7 +191,8 @@ void Foam::granularRheology::correctWallViscosity
             (
                 max(cWall[facei], scalar(0)),
                 pseWall[facei],
-                tangentialShearRate(slip[facei], n[facei], deltaCoeffs[facei])
+                tangentialShearRate(slip[facei], n[facei], deltaCoeffs[facei]),
+                peakFriction(onsetWall[facei])
             );
         }
     }
@@ -250,11 +252,12 @@ Foam::scalar Foam::granularRheology::viscosity
     const scalar c,
     const scalar pse,
     const scalar psr,
-    const scalar D
+    const scalar D,
+    const scalar peak
 ) const
 {
     namespace cl = gc::closures;
-    const scalar eta = cl::frictionCoefficientAt(c, pse + psr, D, params_, material_);  // Eq. (14)
+    const scalar eta = cl::frictionCoefficientAt(c, pse + psr, D, params_, material_) + peak;  // Eq. (14)
     return min(cl::viscoPlasticViscosity(psr, pse, eta, D, material_), regularisation_.nuMax);   // Eq. (17)
 }
 
@@ -263,12 +266,13 @@ Foam::scalar Foam::granularRheology::simpleShearViscosity
 (
     const scalar c,
     const scalar pse,
-    const scalar gamma
+    const scalar gamma,
+    const scalar peak
 ) const
 {
     // Simple shear: D = gamma/2
     const scalar D = sqrt(sqr(0.5*gamma) + sqr(regularisation_.DSmall));
-    return viscosity(c, pse, rheologicalPressure(c, D), D);
+    return viscosity(c, pse, rheologicalPressure(c, D), D, peak);
 }
 
 
@@ -334,6 +338,12 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::faceStiffness
         }
     }
     return tstiffness;
+}
+
+
+Foam::scalar Foam::granularRheology::peakFriction(const scalar onset) const
+{
+    return gc::closures::peakFriction(onset, contacts_.coeffs(), params_);
 }
 
 

@@ -112,8 +112,13 @@ class granularRheology
         //- p_sr of Eq. (16), at c capped at c_c - c_gap
         scalar rheologicalPressure(scalar c, scalar D) const;
 
-        //- nu_sv of Eq. (17) with eta(I) of Eq. (14), capped at nu_max
-        scalar viscosity(scalar c, scalar pse, scalar psr, scalar D) const;
+        //- nu_sv of Eq. (17) with eta(I) of Eq. (14) plus the peak
+        //- friction peak, capped at nu_max
+        scalar viscosity(scalar c, scalar pse, scalar psr, scalar D, scalar peak) const;
+
+        //- The peak friction of a cell whose contacts set in at onset: 0
+        //- unless the settled contacts' peak_friction is on
+        scalar peakFriction(scalar onset) const;
 
         //- p_se on the faces of a wall: c p_se extrapolated linearly from
         //- the wall cell and the cell opposite the wall face
@@ -124,8 +129,9 @@ class granularRheology
         void correctWallViscosity(const volScalarField& c, const volVectorField& Us);
 
         //- nu_sv of Eq. (17) in simple shear at rate gamma (D = gamma/2),
-        //- for grains at c under the elastic pressure pse
-        scalar simpleShearViscosity(scalar c, scalar pse, scalar gamma) const;
+        //- for grains at c under the elastic pressure pse, with the peak
+        //- friction peak
+        scalar simpleShearViscosity(scalar c, scalar pse, scalar gamma, scalar peak) const;
 
         //- Eq. (17) on a face carrying the load L [Pa] of the grains of a
         //- cell at cFilm, sheared at gamma across the face: c rho_s nu_sv

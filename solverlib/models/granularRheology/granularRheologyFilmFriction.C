@@ -14,7 +14,7 @@ Foam::scalar Foam::granularRheology::filmFaceViscosity
 ) const
 {
     const scalar cf = max(cFilm, SMALL);
-    return cf*material_.rhoS*simpleShearViscosity(cf, L/cf, gamma);
+    return cf*material_.rhoS*simpleShearViscosity(cf, L/cf, gamma, 0);
 }
 
 

@@ -26,6 +26,8 @@ gc::closures::SettledContactParameters readCoeffs(const Foam::dictionary& dict)
     coeffs.stiffOnset = dict.lookupOrDefault<bool>("stiff_onset", coeffs.stiffOnset);
     coeffs.restLateralRatio =
         dict.lookupOrDefault<Foam::scalar>("rest_lateral_ratio", coeffs.restLateralRatio);
+    coeffs.peakFriction =
+        dict.lookupOrDefault<Foam::scalar>("peak_friction", coeffs.peakFriction);
     return coeffs;
 }
 
@@ -103,7 +105,8 @@ Foam::settledContacts::settledContacts
             << ", rest_shear_factor " << coeffs_.restShearFactor
             << ", rest_speed " << coeffs_.restBySpeed
             << ", stiff_onset " << coeffs_.stiffOnset
-            << ", rest_lateral_ratio " << coeffs_.restLateralRatio << endl;
+            << ", rest_lateral_ratio " << coeffs_.restLateralRatio
+            << ", peak_friction " << coeffs_.peakFriction << endl;
     }
 }
 

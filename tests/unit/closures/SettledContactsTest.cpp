@@ -194,6 +194,29 @@ TEST(SettledContacts, APreparedPackingLosesItsGeostaticRatioOverTheDilationStrai
     EXPECT_THROW(cl::validate(s, kTable1), cl::ParameterError) << "no prepared packing";
 }
 
+TEST(SettledContacts, APreparedPackingHasAPeakFrictionUntilItHasDilated) {
+    cl::SettledContactParameters s;
+    const double c0 = kTable1.c0;
+    // Off by default: Eq. (14) as written, to the last bit
+    EXPECT_EQ(cl::peakFriction(0.579, s, kTable1), 0.0);
+    s.dilationStrain = 3;
+    s.peakFriction = 4;
+    // Case 3's prepared onset, 0.579: 4 x 0.029 on top of eta(I)
+    EXPECT_NEAR(cl::peakFriction(0.579, s, kTable1), 4 * (0.579 - c0), 1e-15);
+    // Dilated to c_o, or a settled packing below it: none
+    EXPECT_EQ(cl::peakFriction(c0, s, kTable1), 0.0);
+    EXPECT_EQ(cl::peakFriction(0.52, s, kTable1), 0.0);
+    // It falls with the onset as the packing is sheared (shearedOnset)
+    const double sheared = cl::shearedOnset(0.579, 0.579, 3.0, s, kTable1);
+    EXPECT_NEAR(cl::peakFriction(sheared, s, kTable1), 4 * (0.579 - c0) * std::exp(-1.0), 1e-12);
+    EXPECT_NO_THROW(cl::validate(s, kTable1));
+    s.peakFriction = -1;
+    EXPECT_THROW(cl::validate(s, kTable1), cl::ParameterError);
+    s.peakFriction = 4;
+    s.dilationStrain = 0;
+    EXPECT_THROW(cl::validate(s, kTable1), cl::ParameterError) << "no prepared packing";
+}
+
 TEST(SettledContacts, FacesAcrossGravityCarryTheWholeGradientAndFacesAlongItTheRatioOfTheirLoad) {
     // A face of vertical normal ((n . g_hat)^2 = 1) carries the weight: all of it
     EXPECT_EQ(cl::faceLateralShare(1.0, 0.6, 300.0, 0.6, 290.0), 1.0);

@@ -348,6 +348,17 @@ TEST(CaseWriter, RestLateralRatioReachesTheSolverAndNeedsAPreparedPacking) {
     EXPECT_NE(gc::caseFiles(spec).at("constant/granularProperties").find("rest_lateral_ratio 0.6;"),
               std::string::npos);
     EXPECT_EQ(gc::settledContactParameters(spec).restLateralRatio, 0.6);
+    EXPECT_NE(gc::caseFiles(spec).at("constant/granularProperties").find("peak_friction 0;"), std::string::npos)
+        << "no peak friction by default";
+    const auto peaked =
+        gc::readCaseSpec(dense, {"settled_contacts.active=1", "dilation_strain=3", "peak_friction=4"});
+    EXPECT_NE(gc::caseFiles(peaked).at("constant/granularProperties").find("peak_friction 4;"),
+              std::string::npos);
+    const auto unpeaked = errorOf(dense, {"settled_contacts.active=1", "peak_friction=4"});
+    EXPECT_NE(unpeaked.find("settled_contacts.peak_friction = 4 is out of range: allowed 0 without a dilation "
+                            "strain"),
+              std::string::npos)
+        << unpeaked;
     const auto unprepared = errorOf(dense, {"settled_contacts.active=1", "rest_lateral_ratio=0.6"});
     EXPECT_NE(unprepared.find("settled_contacts.rest_lateral_ratio = 0.6 is out of range: allowed 1 without a "
                               "dilation strain"),

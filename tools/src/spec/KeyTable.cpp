@@ -208,6 +208,15 @@ const std::vector<NumericKey> kNumericKeys = {
          "horizontal over vertical contact pressure of a prepared packing, lost over the dilation strain (K_0; "
          "Jaky's 1 - sin(atan(eta_1)) = 0.60), not the paper's model; 1: isotropic, Eq. (13)",
          "granularProperties: rest_lateral_ratio"},
+        {"settled_contacts.peak_friction", GC_FIELD(settledContacts.coeffs.peakFriction),
+         when([](const CaseSpec& s, double v) {
+                 return v == 0 || (v > 0 && s.settledContacts.coeffs.dilationStrain > 0);
+             },
+              "0 (off), or > 0 with settled_contacts.dilation_strain > 0"),
+         R,
+         "K_p of the peak friction K_p (c* - c_o) a prepared packing adds to eta(I) of Eq. (14) until it has "
+         "dilated (Pailha and Pouliquen's K, about 4), not the paper's model; 0: off",
+         "granularProperties: peak_friction"},
         {"film_friction.active", GC_FIELD(filmFriction.active), {}, Kind::Switch,
          "1: grains resting in cells below c_o carry the Coulomb friction of their load (Eq. (17) at a free "
          "surface); 0: none below c_o, Eqs. (13)-(17) on the cell averages as written",
