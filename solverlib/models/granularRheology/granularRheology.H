@@ -32,7 +32,9 @@ Description
     With the settled-contacts option on, Eq. (13) is evaluated from the
     onset c* at which each cell's grains came to rest (settledContacts);
     with its rest_lateral_ratio K_0 < 1, a prepared packing carries K_0 p_se
-    across gravity until sheared (elasticFaceShare).
+    across gravity until sheared (elasticFaceShare); with its
+    peak_friction K_p > 0, eta(I) of Eq. (14) gains K_p (c* - c_o) where the
+    onset is above c_o, in the cells and at the bed (peakFriction).
 
     Regularisation (docs/numerics.md): D -> sqrt(D^2 + D_small^2) in Eqs.
     (16)-(17), nu_sv capped at nu_max, and c capped at c_c - c_gap in Eq. (16),

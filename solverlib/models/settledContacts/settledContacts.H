@@ -31,6 +31,10 @@ Description
     prepared contacts do (lateralRatio(), a history like c*;
     docs/physics.md, "Geostatic stress of a prepared packing").
 
+    peak_friction K_p is the rheology's (granularRheology): the friction
+    K_p (c* - c_o) a prepared packing adds to Eq. (14) until its onset has
+    relaxed; kept here with the option's other coefficients.
+
     c* is a history: it is written with the fields when the option is on
     and read back on a restart (c_o where absent); so is the lateral ratio
     when below 1 (K_0 where c* > c_o, 1 elsewhere, where absent).
@@ -47,6 +51,7 @@ Usage
         rest_speed  yes;    // optional, no by default
         stiff_onset yes;    // optional, no by default; with dilation_strain
         rest_lateral_ratio 0.6; // optional, 1 (isotropic) by default; with dilation_strain
+        peak_friction 4;    // optional, 0 (off) by default; with dilation_strain
     }
     \endverbatim
 
