@@ -102,20 +102,6 @@ Foam::granularRheology::granularRheology
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::uniformFaceField
-(
-    const fvMesh& mesh,
-    const word& name,
-    const dimensionedScalar& value
-)
-{
-    return tmp<surfaceScalarField>
-    (
-        new surfaceScalarField(IOobject(name, mesh.time().timeName(), mesh), mesh, value)
-    );
-}
-
-
 void Foam::granularRheology::correct
 (
     const volScalarField& c,

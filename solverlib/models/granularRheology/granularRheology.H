@@ -32,7 +32,7 @@ Description
     With the settled-contacts option on, Eq. (13) is evaluated from the
     onset c* at which each cell's grains came to rest (settledContacts);
     with its rest_lateral_ratio K_0 < 1, a prepared packing carries K_0 p_se
-    across gravity until sheared (elasticFaceShare); with its
+    across gravity until sheared (scaleByElasticFaceShare); with its
     peak_friction K_p > 0, eta(I) of Eq. (14) gains K_p (c* - c_o) where the
     onset is above c_o, in the cells and at the bed (peakFriction).
 
@@ -167,14 +167,6 @@ class granularRheology
             scalarField& friction
         ) const;
 
-        //- A face field named name, uniform at value
-        static tmp<surfaceScalarField> uniformFaceField
-        (
-            const fvMesh& mesh,
-            const word& name,
-            const dimensionedScalar& value
-        );
-
         //- Shear rate across a face from the jump of the velocity over it,
         //- deltaCoeff the inverse distance: the jump's part along the face
         static scalar tangentialShearRate
@@ -239,10 +231,15 @@ public:
             return contacts_.active() && contacts_.coeffs().stiffOnset;
         }
 
-        //- The share of grad(c p_se) each face carries: 1, or with the
-        //- settled contacts' rest_lateral_ratio K_0 < 1, less on faces
-        //- along gravity in prepared packings (granularRheologyLateral.C)
-        tmp<surfaceScalarField> elasticFaceShare(const volScalarField& c) const;
+        //- Multiplies field by the share of grad(c p_se) each face
+        //- carries: with the settled contacts' rest_lateral_ratio K_0 < 1,
+        //- less than 1 on faces along gravity in prepared packings
+        //- (granularRheologyLateral.C); isotropic, field is left as it is
+        void scaleByElasticFaceShare
+        (
+            const volScalarField& c,
+            surfaceScalarField& field
+        ) const;
 
         const volScalarField& pse() const { return pse_; }
         const volScalarField& psr() const { return psr_; }

@@ -97,7 +97,12 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::filmFriction
     const volScalarField& L = film_.load();
     tmp<surfaceScalarField> tfriction
     (
-        uniformFaceField(mesh, "filmFriction", dimensionedScalar("filmFriction", dimDynamicViscosity, 0))
+        new surfaceScalarField
+        (
+            IOobject("filmFriction", mesh.time().timeName(), mesh),
+            mesh,
+            dimensionedScalar("filmFriction", dimDynamicViscosity, 0)
+        )
     );
     if (!filmFrictionActive_)
     {

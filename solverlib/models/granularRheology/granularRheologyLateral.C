@@ -6,22 +6,19 @@
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::elasticFaceShare
+void Foam::granularRheology::scaleByElasticFaceShare
 (
-    const volScalarField& c
+    const volScalarField& c,
+    surfaceScalarField& field
 ) const
 {
-    const fvMesh& mesh = pse_.mesh();
-    tmp<surfaceScalarField> tshare
-    (
-        uniformFaceField(mesh, "elasticFaceShare", dimensionedScalar("one", dimless, 1))
-    );
+    // Isotropic contacts: every face carries all of it, nothing to do
     if (!contacts_.anisotropic())
     {
-        return tshare;
+        return;
     }
 
-    surfaceScalarField& share = tshare.ref();
+    const fvMesh& mesh = pse_.mesh();
     const volScalarField& ratio = contacts_.lateralRatio();
     const volScalarField cPse(c*pse_);
     const surfaceVectorField& Sf = mesh.Sf();
@@ -32,7 +29,7 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::elasticFaceShare
     {
         const label o = owner[facei];
         const label n = neighbour[facei];
-        share[facei] = gc::closures::faceLateralShare
+        field[facei] *= gc::closures::faceLateralShare
         (
             sqr((Sf[facei] & gHat_)/magSf[facei]), ratio[o], cPse[o], ratio[n], cPse[n]
         );
@@ -55,17 +52,16 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::elasticFaceShare
         }
         const vectorField& patchSf = Sf.boundaryField()[patchi];
         const scalarField& patchMagSf = magSf.boundaryField()[patchi];
-        scalarField& patchShare = share.boundaryFieldRef()[patchi];
-        forAll(patchShare, facei)
+        scalarField& patchField = field.boundaryFieldRef()[patchi];
+        forAll(patchField, facei)
         {
-            patchShare[facei] = gc::closures::faceLateralShare
+            patchField[facei] *= gc::closures::faceLateralShare
             (
                 sqr((patchSf[facei] & gHat_)/patchMagSf[facei]),
                 kO[facei], pO[facei], kN[facei], pN[facei]
             );
         }
     }
-    return tshare;
 }
 
 

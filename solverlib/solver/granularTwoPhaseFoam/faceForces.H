@@ -10,12 +10,10 @@ const surfaceScalarField snGradPdMagSf(fvc::snGrad(p_rgh)*mesh.magSf());
 // The elastic part of grad(c p_s), kept apart: solidMassEqn.H treats it
 // implicitly in c. Each face carries its share of it: 1, or less along
 // gravity in a prepared packing that keeps its geostatic ratio K
-// (granularRheology::elasticFaceShare)
-const surfaceScalarField elasticForces
-(
-    "elasticForces",
-    -rheology.elasticFaceShare(c)*fvc::snGrad(c*rheology.pse())*mesh.magSf()
-);
+// (granularRheology::scaleByElasticFaceShare; nothing to do when isotropic)
+surfaceScalarField elasticForces("elasticForces", -fvc::snGrad(c*rheology.pse()));
+rheology.scaleByElasticFaceShare(c, elasticForces);
+elasticForces *= mesh.magSf();
 
 // Turbulent dispersion on the solid, Eq. (4); the fluid gets the opposite,
 // Eq. (2). Zero when laminar.

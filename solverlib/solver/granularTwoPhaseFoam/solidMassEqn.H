@@ -17,11 +17,11 @@
 // (faceForces.H).
 {
     const volScalarField cPse(c*rheology.pse());
-    const surfaceScalarField consolidationMobility
+    surfaceScalarField consolidationMobility
     (
         upwind<scalar>(mesh, -fvc::snGrad(cPse)).interpolate(c)*solidFaceMobility
-       *rheology.elasticFaceShare(c)
     );
+    rheology.scaleByElasticFaceShare(c, consolidationMobility);
     const surfaceScalarField stiffness(rheology.faceStiffness(c));
     const surfaceScalarField consolidationDiffusivity
     (
