@@ -34,6 +34,12 @@ void validate(const SettledContactParameters& s, const ModelParameters& p) {
         throw ParameterError("peak_friction", s.peakFriction,
                              "0 without a dilation strain (no prepared packing to carry it)");
     }
+    if (!(s.peakStrain >= 0.0)) {
+        throw ParameterError("peak_strain", s.peakStrain, ">= 0 (0: off)");
+    }
+    if (s.peakStrain > 0.0 && !(s.peakFriction > 0.0)) {
+        throw ParameterError("peak_strain", s.peakStrain, "0 without a peak friction (no peak to lose)");
+    }
 }
 
 double restShearRate(double ws, double n, double c, double d) {
@@ -60,8 +66,14 @@ double faceLateralShare(double gravityAlignment, double kO, double cpO, double k
     return 1.0 - (1.0 - K) * (1.0 - gravityAlignment);
 }
 
-double peakFriction(double onset, const SettledContactParameters& s, const ModelParameters& p) {
-    return s.peakFriction * std::max(onset - p.c0, 0.0);
+double peakFriction(double onset, double share, const SettledContactParameters& s,
+                    const ModelParameters& p) {
+    return s.peakFriction * std::max(onset - p.c0, 0.0) * share;
+}
+
+double shearedPeakShare(double previous, double strain, const SettledContactParameters& s) {
+    if (!(s.peakStrain > 0.0)) return previous;
+    return previous * std::exp(-strain / s.peakStrain);
 }
 
 double preparedOnset(double c, double load, const SettledContactParameters& s, const ModelParameters& p) {

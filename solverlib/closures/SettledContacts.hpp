@@ -57,11 +57,17 @@ struct SettledContactParameters {
     // to eta(I) of Eq. (14) until it has dilated (Pailha and Pouliquen's
     // dilatancy angle, tan psi = K_p (c - c_eq), K_p about 4); 0: off
     double peakFriction = 0.0;
+    // Shear strain gamma_p over which the peak friction is lost, its share
+    // exp(-strain / gamma_p): a dense packing's peak falls within a few per
+    // cent of strain, where its onset relaxes over dilationStrain; 0: the
+    // peak follows the onset alone
+    double peakStrain = 0.0;
 };
 
 // Throws ParameterError unless 0 < cSettled < c_o, dilationStrain >= 0,
 // restShearFactor > 0, 0 < restLateralRatio <= 1 (1 unless
-// dilationStrain > 0) and peakFriction >= 0 (0 unless dilationStrain > 0).
+// dilationStrain > 0), peakFriction >= 0 (0 unless dilationStrain > 0) and
+// peakStrain >= 0 (0 unless peakFriction > 0).
 void validate(const SettledContactParameters& s, const ModelParameters& p);
 
 // The shear rate below which grains at c are at rest: w_s (1 - c)^n / d
@@ -99,10 +105,17 @@ double faceLateralShare(double gravityAlignment, double kO, double cpO, double k
 
 // The friction a packing whose contacts set in at c* adds to eta(I) of
 // Eq. (14): K_p (c* - c_o) above c_o, the peak strength of a packing
-// denser than the critical state; it falls to 0 as the prepared onset
-// relaxes to c_o with the shear strain (shearedOnset), as the packing
-// dilates. 0 at and below c_o.
-double peakFriction(double onset, const SettledContactParameters& s, const ModelParameters& p);
+// denser than the critical state, times the share of it the packing has
+// kept (shearedPeakShare; 1 without peakStrain); it falls to 0 as the
+// prepared onset relaxes to c_o with the shear strain (shearedOnset), as
+// the packing dilates. 0 at and below c_o.
+double peakFriction(double onset, double share, const SettledContactParameters& s,
+                    const ModelParameters& p);
+
+// The share of its peak friction a prepared packing keeps after a shear
+// strain D dt, from its previous share (1 as prepared):
+// previous exp(-D dt / peakStrain); previous itself without peakStrain.
+double shearedPeakShare(double previous, double strain, const SettledContactParameters& s);
 
 // Shear dilation: the onset of a packing prepared at c that carries the
 // load [Pa] by its contacts, c - (c_e(load) - c_o) with c_e the inverse of

@@ -126,7 +126,7 @@ void Foam::granularRheology::correct
         cPsePrime_[i] = pse_[i]
           + ci*cl::settledElasticPressureDerivative(ci, onset[i], contacts_.coeffs(), params_);
         psr_[i] = rheologicalPressure(ci, D[i]);
-        nus_[i] = viscosity(ci, pse_[i], psr_[i], D[i], peakFriction(onset[i]));
+        nus_[i] = viscosity(ci, pse_[i], psr_[i], D[i], peakFriction(i));
     }
     pse_.correctBoundaryConditions();
     psr_.correctBoundaryConditions();
@@ -168,7 +168,7 @@ void Foam::granularRheology::correctWallViscosity
         const vectorField slip(UsWall.patchInternalField() - UsWall);
         const scalarField& deltaCoeffs = UsWall.patch().deltaCoeffs();
         const scalarField cWall(c.boundaryField()[patchi].patchInternalField());
-        const scalarField onsetWall(contacts_.onset().boundaryField()[patchi].patchInternalField());
+        const labelUList& wallCells = UsWall.patch().faceCells();
         const scalarField pseWall(wallElasticPressure(c, patchi));
         scalarField& nusWall = nus_.boundaryFieldRef()[patchi];
         forAll(nusWall, facei)
@@ -178,7 +178,7 @@ void Foam::granularRheology::correctWallViscosity
                 max(cWall[facei], scalar(0)),
                 pseWall[facei],
                 tangentialShearRate(slip[facei], n[facei], deltaCoeffs[facei]),
-                peakFriction(onsetWall[facei])
+                peakFriction(wallCells[facei])
             );
         }
     }
@@ -327,9 +327,12 @@ Foam::tmp<Foam::surfaceScalarField> Foam::granularRheology::faceStiffness
 }
 
 
-Foam::scalar Foam::granularRheology::peakFriction(const scalar onset) const
+Foam::scalar Foam::granularRheology::peakFriction(const label celli) const
 {
-    return gc::closures::peakFriction(onset, contacts_.coeffs(), params_);
+    return gc::closures::peakFriction
+    (
+        contacts_.onset()[celli], contacts_.peakShare()[celli], contacts_.coeffs(), params_
+    );
 }
 
 

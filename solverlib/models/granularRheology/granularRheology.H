@@ -34,7 +34,8 @@ Description
     with its rest_lateral_ratio K_0 < 1, a prepared packing carries K_0 p_se
     across gravity until sheared (scaleByElasticFaceShare); with its
     peak_friction K_p > 0, eta(I) of Eq. (14) gains K_p (c* - c_o) where the
-    onset is above c_o, in the cells and at the bed (peakFriction).
+    onset is above c_o, in the cells and at the bed (peakFriction), times
+    the share of the peak the cell has kept with peak_strain.
 
     Regularisation (docs/numerics.md): D -> sqrt(D^2 + D_small^2) in Eqs.
     (16)-(17), nu_sv capped at nu_max, and c capped at c_c - c_gap in Eq. (16),
@@ -118,9 +119,10 @@ class granularRheology
         //- friction peak, capped at nu_max
         scalar viscosity(scalar c, scalar pse, scalar psr, scalar D, scalar peak) const;
 
-        //- The peak friction of a cell whose contacts set in at onset: 0
-        //- unless the settled contacts' peak_friction is on
-        scalar peakFriction(scalar onset) const;
+        //- The peak friction of cell celli, from its contacts' onset and
+        //- the share of the peak it has kept: 0 unless the settled
+        //- contacts' peak_friction is on
+        scalar peakFriction(label celli) const;
 
         //- p_se on the faces of a wall: c p_se extrapolated linearly from
         //- the wall cell and the cell opposite the wall face

@@ -28,6 +28,7 @@ gc::closures::SettledContactParameters readCoeffs(const Foam::dictionary& dict)
         dict.lookupOrDefault<Foam::scalar>("rest_lateral_ratio", coeffs.restLateralRatio);
     coeffs.peakFriction =
         dict.lookupOrDefault<Foam::scalar>("peak_friction", coeffs.peakFriction);
+    coeffs.peakStrain = dict.lookupOrDefault<Foam::scalar>("peak_strain", coeffs.peakStrain);
     return coeffs;
 }
 
@@ -50,34 +51,9 @@ Foam::settledContacts::settledContacts
     ws_(gc::closures::terminalVelocity(material)),
     n_(gc::closures::richardsonZakiExponent(gc::closures::settlingReynolds(material))),
     d_(material.d),
-    onset_
-    (
-        IOobject
-        (
-            "cContactOnset",
-            mesh.time().timeName(),
-            mesh,
-            active_ ? IOobject::READ_IF_PRESENT : IOobject::NO_READ,
-            active_ ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
-        ),
-        mesh,
-        dimensionedScalar("c_o", dimless, params.c0),
-        zeroGradientFvPatchScalarField::typeName
-    ),
-    lateralRatio_
-    (
-        IOobject
-        (
-            "lateralRatio",
-            mesh.time().timeName(),
-            mesh,
-            anisotropic() ? IOobject::READ_IF_PRESENT : IOobject::NO_READ,
-            anisotropic() ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
-        ),
-        mesh,
-        dimensionedScalar("one", dimless, 1),
-        zeroGradientFvPatchScalarField::typeName
-    )
+    onset_(history(mesh, "cContactOnset", active_, dimensionedScalar("c_o", dimless, params.c0))),
+    lateralRatio_(history(mesh, "lateralRatio", anisotropic(), dimensionedScalar("one", dimless, 1))),
+    peakShare_(history(mesh, "peakShare", peakSoftening(), dimensionedScalar("one", dimless, 1)))
 {
     // A prepared packing starts from its geostatic ratio; the ratio is
     // decayed from the step's start, so its old time is kept
@@ -96,6 +72,11 @@ Foam::settledContacts::settledContacts
         }
         lateralRatio_.oldTime();
     }
+    // So is the peak's share
+    if (peakSoftening())
+    {
+        peakShare_.oldTime();
+    }
 
     if (active_)
     {
@@ -106,8 +87,36 @@ Foam::settledContacts::settledContacts
             << ", rest_speed " << coeffs_.restBySpeed
             << ", stiff_onset " << coeffs_.stiffOnset
             << ", rest_lateral_ratio " << coeffs_.restLateralRatio
-            << ", peak_friction " << coeffs_.peakFriction << endl;
+            << ", peak_friction " << coeffs_.peakFriction
+            << ", peak_strain " << coeffs_.peakStrain << endl;
     }
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::volScalarField Foam::settledContacts::history
+(
+    const fvMesh& mesh,
+    const word& name,
+    const bool used,
+    const dimensionedScalar& initial
+) const
+{
+    return volScalarField
+    (
+        IOobject
+        (
+            name,
+            mesh.time().timeName(),
+            mesh,
+            used ? IOobject::READ_IF_PRESENT : IOobject::NO_READ,
+            used ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+        ),
+        mesh,
+        initial,
+        zeroGradientFvPatchScalarField::typeName
+    );
 }
 
 
@@ -134,6 +143,10 @@ void Foam::settledContacts::correct
     const bool lateral = anisotropic();
     const scalarField& lateralStart =
         lateral ? lateralRatio_.oldTime().primitiveField() : lateralRatio_.primitiveField();
+    // And the peak's share
+    const bool softening = peakSoftening();
+    const scalarField& peakStart =
+        softening ? peakShare_.oldTime().primitiveField() : peakShare_.primitiveField();
     forAll(onset_, i)
     {
         const scalar ci = max(c[i], scalar(0));
@@ -145,6 +158,10 @@ void Foam::settledContacts::correct
             {
                 lateralRatio_[i] =
                     gc::closures::shearedLateralRatio(lateralStart[i], D[i]*dt, coeffs_);
+            }
+            if (softening)
+            {
+                peakShare_[i] = gc::closures::shearedPeakShare(peakStart[i], D[i]*dt, coeffs_);
             }
             continue;
         }
@@ -160,6 +177,10 @@ void Foam::settledContacts::correct
     if (lateral)
     {
         lateralRatio_.correctBoundaryConditions();
+    }
+    if (softening)
+    {
+        peakShare_.correctBoundaryConditions();
     }
 }
 

@@ -33,11 +33,16 @@ Description
 
     peak_friction K_p is the rheology's (granularRheology): the friction
     K_p (c* - c_o) a prepared packing adds to Eq. (14) until its onset has
-    relaxed; kept here with the option's other coefficients.
+    relaxed; kept here with the option's other coefficients. With
+    peak_strain gamma_p > 0 the packing keeps the share exp(-strain/gamma_p)
+    of that peak (peakShare(), a history like c*): the peak of a dense
+    packing is lost within a few per cent of shear strain, where its
+    prepared onset relaxes over the dilation strain.
 
     c* is a history: it is written with the fields when the option is on
     and read back on a restart (c_o where absent); so is the lateral ratio
-    when below 1 (K_0 where c* > c_o, 1 elsewhere, where absent).
+    when below 1 (K_0 where c* > c_o, 1 elsewhere, where absent), and the
+    peak's share with peak_strain (1 where absent).
 
 Usage
     In constant/granularProperties (absent: off):
@@ -51,7 +56,8 @@ Usage
         rest_speed  yes;    // optional, no by default
         stiff_onset yes;    // optional, no by default; with dilation_strain
         rest_lateral_ratio 0.6; // optional, 1 (isotropic) by default; with dilation_strain
-        peak_friction 4;    // optional, 0 (off) by default; with dilation_strain
+        peak_friction 8;    // optional, 0 (off) by default; with dilation_strain
+        peak_strain 0.05;   // optional, 0 (off) by default; with peak_friction
     }
     \endverbatim
 
@@ -95,6 +101,22 @@ class settledContacts
         //- prepared packing towards 1 with its shear strain; 1 elsewhere
         volScalarField lateralRatio_;
 
+        //- The share of its peak friction a prepared packing has kept: 1 as
+        //- prepared, falling with its shear strain over peak_strain
+        volScalarField peakShare_;
+
+
+    // Private Member Functions
+
+        //- A history field of the option, written and read back when used
+        volScalarField history
+        (
+            const fvMesh& mesh,
+            const word& name,
+            bool used,
+            const dimensionedScalar& initial
+        ) const;
+
 
 public:
 
@@ -128,6 +150,15 @@ public:
 
         //- The ratio of horizontal to vertical contact pressure of each cell
         const volScalarField& lateralRatio() const { return lateralRatio_; }
+
+        //- The share of its peak friction each cell has kept
+        const volScalarField& peakShare() const { return peakShare_; }
+
+        //- Whether a prepared packing loses its peak over a strain of its own
+        bool peakSoftening() const
+        {
+            return active_ && coeffs_.peakStrain > 0;
+        }
 
         //- Whether any cell's contact pressure is not isotropic
         bool anisotropic() const

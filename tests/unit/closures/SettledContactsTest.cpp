@@ -198,23 +198,47 @@ TEST(SettledContacts, APreparedPackingHasAPeakFrictionUntilItHasDilated) {
     cl::SettledContactParameters s;
     const double c0 = kTable1.c0;
     // Off by default: Eq. (14) as written, to the last bit
-    EXPECT_EQ(cl::peakFriction(0.579, s, kTable1), 0.0);
+    EXPECT_EQ(cl::peakFriction(0.579, 1.0, s, kTable1), 0.0);
     s.dilationStrain = 3;
     s.peakFriction = 4;
     // Case 3's prepared onset, 0.579: 4 x 0.029 on top of eta(I)
-    EXPECT_NEAR(cl::peakFriction(0.579, s, kTable1), 4 * (0.579 - c0), 1e-15);
+    EXPECT_NEAR(cl::peakFriction(0.579, 1.0, s, kTable1), 4 * (0.579 - c0), 1e-15);
     // Dilated to c_o, or a settled packing below it: none
-    EXPECT_EQ(cl::peakFriction(c0, s, kTable1), 0.0);
-    EXPECT_EQ(cl::peakFriction(0.52, s, kTable1), 0.0);
+    EXPECT_EQ(cl::peakFriction(c0, 1.0, s, kTable1), 0.0);
+    EXPECT_EQ(cl::peakFriction(0.52, 1.0, s, kTable1), 0.0);
     // It falls with the onset as the packing is sheared (shearedOnset)
     const double sheared = cl::shearedOnset(0.579, 0.579, 3.0, s, kTable1);
-    EXPECT_NEAR(cl::peakFriction(sheared, s, kTable1), 4 * (0.579 - c0) * std::exp(-1.0), 1e-12);
+    EXPECT_NEAR(cl::peakFriction(sheared, 1.0, s, kTable1), 4 * (0.579 - c0) * std::exp(-1.0), 1e-12);
     EXPECT_NO_THROW(cl::validate(s, kTable1));
     s.peakFriction = -1;
     EXPECT_THROW(cl::validate(s, kTable1), cl::ParameterError);
     s.peakFriction = 4;
     s.dilationStrain = 0;
     EXPECT_THROW(cl::validate(s, kTable1), cl::ParameterError) << "no prepared packing";
+}
+
+TEST(SettledContacts, APeakStrainLosesThePeakOverAStrainOfItsOwn) {
+    cl::SettledContactParameters s;
+    s.dilationStrain = 3;
+    s.peakFriction = 8;
+    // Off: the share is kept whatever the strain, the peak follows the onset
+    EXPECT_EQ(cl::shearedPeakShare(1.0, 0.5, s), 1.0);
+    s.peakStrain = 0.05;
+    // One peak strain keeps 1/e of the peak; two steps of half of it, the same
+    EXPECT_NEAR(cl::shearedPeakShare(1.0, 0.05, s), std::exp(-1.0), 1e-15);
+    EXPECT_NEAR(cl::shearedPeakShare(cl::shearedPeakShare(1.0, 0.025, s), 0.025, s), std::exp(-1.0),
+                1e-15);
+    EXPECT_EQ(cl::shearedPeakShare(0.4, 0.0, s), 0.4) << "unsheared, kept";
+    // The friction is the onset's peak times that share
+    const double c0 = kTable1.c0;
+    EXPECT_NEAR(cl::peakFriction(0.579, std::exp(-1.0), s, kTable1), 8 * (0.579 - c0) * std::exp(-1.0),
+                1e-15);
+    EXPECT_NO_THROW(cl::validate(s, kTable1));
+    s.peakStrain = -0.01;
+    EXPECT_THROW(cl::validate(s, kTable1), cl::ParameterError);
+    s.peakStrain = 0.05;
+    s.peakFriction = 0;
+    EXPECT_THROW(cl::validate(s, kTable1), cl::ParameterError) << "no peak to lose";
 }
 
 TEST(SettledContacts, FacesAcrossGravityCarryTheWholeGradientAndFacesAlongItTheRatioOfTheirLoad) {

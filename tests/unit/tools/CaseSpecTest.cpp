@@ -359,6 +359,17 @@ TEST(CaseWriter, RestLateralRatioReachesTheSolverAndNeedsAPreparedPacking) {
                             "strain"),
               std::string::npos)
         << unpeaked;
+    EXPECT_NE(gc::caseFiles(peaked).at("constant/granularProperties").find("peak_strain 0;"),
+              std::string::npos)
+        << "the peak follows the onset by default";
+    const auto softened = gc::readCaseSpec(
+        dense, {"settled_contacts.active=1", "dilation_strain=3", "peak_friction=8", "peak_strain=0.05"});
+    EXPECT_NE(gc::caseFiles(softened).at("constant/granularProperties").find("peak_strain 0.05;"),
+              std::string::npos);
+    EXPECT_EQ(gc::settledContactParameters(softened).peakStrain, 0.05);
+    const auto peakless = errorOf(dense, {"settled_contacts.active=1", "dilation_strain=3", "peak_strain=0.05"});
+    EXPECT_NE(peakless.find("settled_contacts.peak_strain = 0.05 is out of range"), std::string::npos) << peakless;
+    EXPECT_NE(peakless.find("peak friction"), std::string::npos) << peakless;
     const auto unprepared = errorOf(dense, {"settled_contacts.active=1", "rest_lateral_ratio=0.6"});
     EXPECT_NE(unprepared.find("settled_contacts.rest_lateral_ratio = 0.6 is out of range: allowed 1 without a "
                               "dilation strain"),

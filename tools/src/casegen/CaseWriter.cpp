@@ -259,7 +259,7 @@ std::string granularProperties(const CaseSpec& s) {
         "packing_compression       {:.10g};\npacking_compression_cells {};\n\n"
         "settledContacts\n{{\n    active      {};\n    c_settled   {:.10g};\n"
         "    dilation_strain {:.10g};\n    rest_shear_factor {:.10g};\n    rest_speed  {};\n    stiff_onset {};\n"
-        "    rest_lateral_ratio {:.10g};\n    peak_friction {:.10g};\n}}\n\n"
+        "    rest_lateral_ratio {:.10g};\n    peak_friction {:.10g};\n    peak_strain {:.10g};\n}}\n\n"
         "filmFriction\n{{\n    active      {};\n}}\n",
         s.material.rhoF, s.material.nuF, s.material.rhoS, s.material.d, m.a, m.b, m.I0, m.eta1,
         m.eta2, m.c0, m.cc, m.crcp, m.K, m.chi, m.Ce3, m.sigmaC, type, type, m.tauP.n, m.tauP.aE,
@@ -269,7 +269,7 @@ std::string granularProperties(const CaseSpec& s) {
         s.settledContacts.coeffs.dilationStrain, s.settledContacts.coeffs.restShearFactor,
         foamSwitch(s.settledContacts.restSpeed), foamSwitch(s.settledContacts.stiffOnset),
         s.settledContacts.coeffs.restLateralRatio, s.settledContacts.coeffs.peakFriction,
-        foamSwitch(s.filmFriction.active));
+        s.settledContacts.coeffs.peakStrain, foamSwitch(s.filmFriction.active));
 }
 
 // Launder-Sharma: k = epsilon tilde = 0 on no-slip walls (small values, as

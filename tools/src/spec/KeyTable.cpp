@@ -217,6 +217,15 @@ const std::vector<NumericKey> kNumericKeys = {
          "K_p of the peak friction K_p (c* - c_o) a prepared packing adds to eta(I) of Eq. (14) until it has "
          "dilated (Pailha and Pouliquen's K, about 4), not the paper's model; 0: off",
          "granularProperties: peak_friction"},
+        {"settled_contacts.peak_strain", GC_FIELD(settledContacts.coeffs.peakStrain),
+         when([](const CaseSpec& s, double v) {
+                 return v == 0 || (v > 0 && s.settledContacts.coeffs.peakFriction > 0);
+             },
+              "0 (off), or > 0 with settled_contacts.peak_friction > 0"),
+         R,
+         "shear strain gamma_p over which a prepared packing loses its peak friction, exp(-strain / gamma_p) "
+         "of it kept, not the paper's model; 0: the peak follows the onset alone",
+         "granularProperties: peak_strain"},
         {"film_friction.active", GC_FIELD(filmFriction.active), {}, Kind::Switch,
          "1: grains resting in cells below c_o carry the Coulomb friction of their load (Eq. (17) at a free "
          "surface); 0: none below c_o, Eqs. (13)-(17) on the cell averages as written",
