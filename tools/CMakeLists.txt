@@ -10,6 +10,7 @@ add_library(gc_pipeline STATIC
     src/common/Table.cpp
     src/spec/CaseSpec.cpp
     src/spec/KeyTable.cpp
+    src/spec/MeshLine.cpp
     src/casegen/CaseWriter.cpp
     src/casegen/TwoPhaseEulerFoamCase.cpp
     src/run/CaseLock.cpp

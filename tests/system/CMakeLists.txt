@@ -22,6 +22,7 @@ add_solver_spec_test(outerLoopConverges outer_loop_test.sh case2-loose.ini)
 add_solver_spec_test(denseDilatancySmoke dense_smoke_test.sh case3-dense.ini)
 add_solver_spec_test(stiffOnsetKeepsTheColumn stiff_onset_test.sh case3-dense.ini)
 add_solver_spec_test(preparedColumnHoldsItsFace prepared_column_test.sh case3-dense.ini)
+add_solver_spec_test(gradedMeshKeepsTheColumn graded_mesh_test.sh case3-dense.ini)
 add_solver_spec_test(bedAtRest bed_at_rest_test.sh static-pile.ini)
 add_solver_spec_test(pileAtRest pile_at_rest_test.sh static-pile.ini)
 add_test(NAME system.solver.restEndsTheRun

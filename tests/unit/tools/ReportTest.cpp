@@ -27,7 +27,7 @@ TEST(Report, MarkdownHtmlAndFiguresFromTheRun) {
               0)
         << e.str();
     const std::string md = gc::readTextFile(out / "report.md");
-    EXPECT_NE(md.find("2 mm grid (150 x 50 cells), tau_p model c1 (Eq. (C.1)), turbulence laminar, "
+    EXPECT_NE(md.find("2 mm grid (150 x 50 cells of 0.002 m), tau_p model c1 (Eq. (C.1)), turbulence laminar, "
                       "to t = 1.32 s; run state: pending."),
               std::string::npos)
         << md;

@@ -27,17 +27,18 @@ std::string foamHeader(const CaseSpec& s, const char* cls, const char* object) {
 
 std::string blockMeshDict(const CaseSpec& s) {
     const double L = s.geometry.tankLength, H = s.geometry.tankHeight, D = s.cellSize;
+    const MeshLine x = s.meshX(), y = s.meshY();
     return foamHeader(s, "dictionary", "blockMeshDict") + fmt::format(
-        "// Tank {0:g} m x {1:g} m (2-D), cells of {2:g} m; the column is set by setFields.\n"
+        "// Tank {0:g} m x {1:g} m (2-D), {5}; the column is set by setFields.\n"
         "vertices\n(\n    (0 0 0) ({0:.10g} 0 0) ({0:.10g} {1:.10g} 0) (0 {1:.10g} 0)\n"
         "    (0 0 {2:.10g}) ({0:.10g} 0 {2:.10g}) ({0:.10g} {1:.10g} {2:.10g}) (0 {1:.10g} {2:.10g})\n);\n\n"
-        "blocks ( hex (0 1 2 3 4 5 6 7) ({3} {4} 1) simpleGrading (1 1 1) );\n\n"
+        "blocks ( hex (0 1 2 3 4 5 6 7) ({3} {4} 1) simpleGrading ({6} {7} 1) );\n\n"
         "boundary\n(\n    bottom {{ type wall; faces ( (0 1 5 4) ); }}\n"
         "    leftWall {{ type wall; faces ( (0 4 7 3) ); }}\n"
         "    rightWall {{ type wall; faces ( (1 2 6 5) ); }}\n"
         "    top {{ type wall; faces ( (3 7 6 2) ); }}\n"
         "    frontAndBack {{ type empty; faces ( (0 3 2 1) (4 5 6 7) ); }}\n);\n",
-        L, H, D, s.cellsX(), s.cellsY());
+        L, H, D, x.cells(), y.cells(), s.gridDescription(), x.grading(), y.grading());
 }
 
 std::string columnSetFieldsDict(const CaseSpec& s, const std::string& outside,
@@ -80,14 +81,14 @@ std::string foamField(const CaseSpec& s, const char* cls, const char* name, cons
 
 namespace {
 
-// f at every cell centre, in blockMesh's order (x fastest); f takes the
-// centre in cells, (i + 0.5, j + 0.5)
+// f at every cell centre (x, y) [m], in blockMesh's order (x fastest)
 template <class AtCentre>
 std::vector<double> cellByCell(const CaseSpec& s, AtCentre f) {
+    const auto xs = s.meshX().centres(), ys = s.meshY().centres();
     std::vector<double> values;
-    values.reserve(static_cast<std::size_t>(s.cellsX()) * s.cellsY());
-    for (int j = 0; j < s.cellsY(); ++j) {
-        for (int i = 0; i < s.cellsX(); ++i) values.push_back(f(i + 0.5, j + 0.5));
+    values.reserve(xs.size() * ys.size());
+    for (double y : ys) {
+        for (double x : xs) values.push_back(f(x, y));
     }
     return values;
 }
@@ -97,8 +98,8 @@ std::vector<double> cellByCell(const CaseSpec& s, AtCentre f) {
 std::vector<double> pileConcentration(const CaseSpec& s) {
     const auto& g = s.geometry;
     const double weight = (s.material.rhoS - s.material.rhoF) * s.material.g;
-    return cellByCell(s, [&](double i, double j) {
-        const double depth = g.columnHeight - g.pileSlope * i * s.cellSize - j * s.cellSize;
+    return cellByCell(s, [&](double x, double y) {
+        const double depth = g.columnHeight - g.pileSlope * x - y;
         return depth > 0 ? closures::elasticConcentration(weight * depth, s.model) : 0.0;
     });
 }
@@ -109,8 +110,7 @@ std::vector<double> preparedOnsets(const CaseSpec& s) {
     const double weight = (s.material.rhoS - s.material.rhoF) * s.material.g * g.ci;
     const bool dilatant = closures::dilatantPacking(g.ci, weight * g.columnHeight, s.model);
     const auto contacts = settledContactParameters(s);
-    return cellByCell(s, [&](double i, double j) {
-        const double x = i * s.cellSize, y = j * s.cellSize;
+    return cellByCell(s, [&](double x, double y) {
         const bool inColumn = dilatant && x < g.columnWidth && y < g.columnHeight;
         return inColumn ? closures::preparedOnset(g.ci, weight * (g.columnHeight - y), contacts, s.model) : s.model.c0;
     });

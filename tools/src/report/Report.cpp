@@ -162,8 +162,8 @@ std::string checksMarkdown(const std::vector<Check>& checks) {
 std::string describeRun(const fs::path& runDir) {
     const CaseSpec spec = readCaseSpec(runDir / "case-spec.ini", {});
     std::string line = fmt::format(
-        "{:g} mm grid ({} x {} cells), tau_p model {} ({}), turbulence {}, to t = {:g} s",
-        spec.cellSize * 1000, spec.cellsX(), spec.cellsY(),
+        "{:g} mm grid ({}), tau_p model {} ({}), turbulence {}, to t = {:g} s",
+        spec.cellSize * 1000, spec.gridDescription(),
         closures::toString(spec.responseTimeModel), closures::equationOf(spec.responseTimeModel),
         spec.turbulence.model, spec.time.end);
     const RunState state = readRunState(runDir);

@@ -176,8 +176,23 @@ bool isMultiple(double length, double cell) {
     return std::abs(n - std::round(n)) < 1e-6 * n;
 }
 
-int CaseSpec::cellsX() const { return static_cast<int>(std::lround(geometry.tankLength / cellSize)); }
-int CaseSpec::cellsY() const { return static_cast<int>(std::lround(geometry.tankHeight / cellSize)); }
+MeshLine CaseSpec::meshX() const {
+    return meshLine(geometry.tankLength, grading.fineLength, cellSize, grading.coarseCellSize);
+}
+MeshLine CaseSpec::meshY() const {
+    return meshLine(geometry.tankHeight, grading.fineHeight, cellSize, grading.coarseCellSize);
+}
+int CaseSpec::cellsX() const { return meshX().cells(); }
+int CaseSpec::cellsY() const { return meshY().cells(); }
+std::string CaseSpec::gridDescription() const {
+    const MeshLine x = meshX(), y = meshY();
+    std::vector<std::string> fine;
+    if (x.sections.size() > 1) fine.push_back(fmt::format("x < {:g} m", x.sections.front().length));
+    if (y.sections.size() > 1) fine.push_back(fmt::format("y < {:g} m", y.sections.front().length));
+    std::string text = fmt::format("{} x {} cells of {:g} m", x.cells(), y.cells(), cellSize);
+    if (fine.empty()) return text;
+    return text + fmt::format(" over {}, growing to {:g} m beyond", fmt::join(fine, " and "), grading.coarseCellSize);
+}
 bool CaseSpec::shearDilation() const {
     return settledContacts.active == 1 && settledContacts.coeffs.dilationStrain > 0 && geometry.deposit == "column";
 }

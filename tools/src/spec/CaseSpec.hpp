@@ -9,6 +9,7 @@
 #include "closures/ResponseTime.hpp"
 #include "closures/SettledContacts.hpp"
 #include "closures/Turbulence.hpp"
+#include "spec/MeshLine.hpp"
 
 #include <filesystem>
 #include <string>
@@ -36,6 +37,13 @@ struct CaseSpec {
         double pileSlope = 0;
     } geometry;
     double cellSize = 0.002;
+    // Cells of cellSize over x < fineLength and y < fineHeight, growing
+    // beyond them to coarseCellSize (spec/MeshLine.hpp); 0: the whole tank
+    struct MeshGrading {
+        double fineLength = 0;
+        double fineHeight = 0;
+        double coarseCellSize = 0;
+    } grading;
     struct Time {
         double end = 1.32;
         double writeInterval = 0.22;
@@ -80,8 +88,12 @@ struct CaseSpec {
         double epsilon0 = 1e-8;         // initial epsilon [m2/s3]
     } turbulence;
 
+    MeshLine meshX() const;
+    MeshLine meshY() const;
     int cellsX() const;
     int cellsY() const;
+    // "300 x 100 cells of 0.001 m", and where they grow when graded
+    std::string gridDescription() const;
     // Shear dilation of a column (not a pile, which starts at Eq. (13)'s
     // equilibrium): 0/cContactOnset is written
     bool shearDilation() const;

@@ -32,6 +32,14 @@ Range fraction(const std::string& name) {
 }
 const Range kClosures;  // the closures check it
 
+// The extent of the fine cells along a side: 0 (the whole side), or from
+// the column's extent to the tank's
+Range fineExtent(double (*column)(const CaseSpec&), double (*tank)(const CaseSpec&), const std::string& columnKey,
+                 const std::string& tankKey) {
+    return when([column, tank](const CaseSpec& s, double v) { return v == 0 || (v >= column(s) && v <= tank(s)); },
+                fmt::format("0 (the whole tank) or {} <= value <= {}", columnKey, tankKey));
+}
+
 }  // namespace
 
 namespace keys {
@@ -116,6 +124,21 @@ const std::vector<NumericKey> kNumericKeys = {
               },
               "> 0, dividing tank_length and tank_height"),
          R, "side of the square cells [m]", "blockMeshDict: blocks"},
+        {"mesh.fine_length", GC_FIELD(grading.fineLength),
+         fineExtent([](const CaseSpec& s) { return s.geometry.columnWidth; },
+                    [](const CaseSpec& s) { return s.geometry.tankLength; }, "column_width", "tank_length"),
+         R, "> 0: cells of cell_size over x < fine_length only (in whole cells), growing beyond to coarse_cell_size [m]",
+         "blockMeshDict: simpleGrading"},
+        {"mesh.fine_height", GC_FIELD(grading.fineHeight),
+         fineExtent([](const CaseSpec& s) { return s.geometry.columnHeight; },
+                    [](const CaseSpec& s) { return s.geometry.tankHeight; }, "column_height", "tank_height"),
+         R, "> 0: cells of cell_size over y < fine_height only (in whole cells), growing above to coarse_cell_size [m]",
+         "blockMeshDict: simpleGrading"},
+        {"mesh.coarse_cell_size", GC_FIELD(grading.coarseCellSize),
+         when([](const CaseSpec&, double v) { return v >= 0; }, ">= 0"),
+         R, "largest cell beyond fine_length and fine_height, reached by cells growing 10 % a cell; "
+            "not above cell_size: uniform cells [m]",
+         "blockMeshDict: simpleGrading"},
         {"time.end", GC_FIELD(time.end), positive(), R, "simulated time at which the run ends [s]",
          "controlDict: endTime"},
         {"time.write_interval", GC_FIELD(time.writeInterval), positive(), R,

@@ -29,9 +29,8 @@ int generate(const Args& args, Context& ctx) {
     const std::string deposit = g.deposit == "pile"
         ? fmt::format("a deposit at rest, slope {:g}", g.pileSlope)
         : fmt::format("c_i = {:g}", g.ci);
-    fmt::print(ctx.out, "{} {} ({} x {} cells of {:g} m, {}, tau_p model {})\n",
-               outcome == WriteOutcome::Written ? "wrote" : "unchanged", out, caseSpec.cellsX(),
-               caseSpec.cellsY(), caseSpec.cellSize, deposit,
+    fmt::print(ctx.out, "{} {} ({}, {}, tau_p model {})\n",
+               outcome == WriteOutcome::Written ? "wrote" : "unchanged", out, caseSpec.gridDescription(), deposit,
                gc::closures::toString(caseSpec.responseTimeModel));
     return 0;
 }

@@ -38,9 +38,9 @@ int remap(const Args& args, Context& ctx) {
     }
     const CaseSpec spec = readCaseSpec(specFile, overrides);
     const std::string from = remapCase(spec, run, time, out);
-    fmt::print(ctx.out, "wrote {} ({} x {} cells of {:g} m) with the fields of {} at t = {}; "
+    fmt::print(ctx.out, "wrote {} ({}) with the fields of {} at t = {}; "
                "`collapse run {}` runs it on from there\n",
-               out, spec.cellsX(), spec.cellsY(), spec.cellSize, run, from, out);
+               out, spec.gridDescription(), run, from, out);
     return 0;
 }
 
