@@ -24,10 +24,11 @@ restart_column() {
     (cd "$1" && granularTwoPhaseFoam > log.restart 2>&1) || { tail -40 "$1/log.restart"; exit 1; }
 }
 
+# On uniform cells, 150 x 50, which the cell indices below count in
 run_column() {
     local spec=$1 dir=$2
     shift 2
-    prepared_column "$spec" "$dir" --set time.end=0.5 --set write_interval=0.5 "$@"
+    prepared_column "$spec" "$dir" --set time.end=0.5 --set write_interval=0.5 --set mesh.coarse_cell_size=0 "$@"
     run_solver "$dir"
 }
 isotropic=$2/prepared-isotropic

@@ -47,7 +47,7 @@ TEST(CaseSpec, TheThreeTable2CasesParse) {
     EXPECT_DOUBLE_EQ(loose.geometry.ci, 0.553);
     EXPECT_DOUBLE_EQ(loose.material.rhoF, 1010);
     EXPECT_EQ(loose.cellsX(), 150);
-    EXPECT_EQ(loose.cellsY(), 50);
+    EXPECT_EQ(loose.cellsY(), 30 + 7 + 5) << "2 mm to y = 6 cm, 7 growing to 4 mm, 5 under the lid";
     EXPECT_EQ(loose.responseTimeModel, gc::closures::ResponseTimeModel::LeeHuangPiecewise);
     EXPECT_EQ(loose.bedProbes.size(), 5u);
     const auto dense = gc::readCaseSpec(kCases / "case3-dense.ini", {});
@@ -178,7 +178,7 @@ TEST(CaseWriter, DictionariesCarryTheSpecValues) {
     EXPECT_NE(files.at("constant/granularProperties").find("a_E 2500;"), std::string::npos);
     EXPECT_NE(files.at("system/setFieldsDict").find("box (0 0 -1) (0.06 0.042 1);"), std::string::npos);
     EXPECT_NE(files.at("system/setFieldsDict").find("volScalarFieldValue c 0.58 )"), std::string::npos);
-    EXPECT_NE(files.at("system/blockMeshDict").find("(150 50 1)"), std::string::npos);
+    EXPECT_NE(files.at("system/blockMeshDict").find("(122 40 1)"), std::string::npos);
     EXPECT_NE(files.at("system/controlDict").find("endTime         12;"), std::string::npos);
     EXPECT_NE(files.at("system/controlDict").find("maxDeltaC       0.0005;"), std::string::npos);
 }
@@ -286,13 +286,14 @@ TEST(CaseWriter, StiffOnsetPreparesTheColumnForEquation13sIncrement) {
         << "off by default";
     const auto spec = gc::readCaseSpec(dense, {"settled_contacts.active=1", "dilation_strain=3", "stiff_onset=1"});
     const auto onset = gc::preparedOnsets(spec);
+    const int nx = spec.cellsX();
     // The law the solver reads: Eq. (13)'s increment from each onset carries
     // the packing above the cell's centre, 41 mm of it at the bed, 1 mm in the top row
     const auto contacts = gc::settledContactParameters(spec);
     ASSERT_TRUE(contacts.stiffOnset);
     const double weight = (2500.0 - 1010.0) * 9.81 * 0.58;
     EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[0], contacts, spec.model), weight * 0.041, 1e-6);
-    EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[150 * 20 + 29], contacts, spec.model),
+    EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[nx * 20 + 29], contacts, spec.model),
                 weight * 0.001, 1e-6);
     EXPECT_GT(onset[0], 0.5799) << "a compression of about 1e-5, not the shifted law's 4e-3";
     EXPECT_DOUBLE_EQ(onset[30], spec.model.c0);
@@ -309,16 +310,17 @@ TEST(CaseWriter, ShearDilationStartsTheColumnFromItsPreparedContacts) {
     EXPECT_EQ(gc::caseFiles(gc::readCaseSpec(dense, {})).count("0/cContactOnset"), 0u) << "off by default";
     const auto spec = gc::readCaseSpec(dense, {"settled_contacts.active=1", "dilation_strain=0.3"});
     const auto onset = gc::preparedOnsets(spec);
-    ASSERT_EQ(onset.size(), 150u * 50u);
+    const int nx = spec.cellsX();
+    ASSERT_EQ(onset.size(), std::size_t(nx) * spec.cellsY());
     // Each column cell's contacts carry the 0.58 packing above its centre: at
     // the bed 41 mm of it, in the top row 1 mm; beside the column, c_o
     const double weight = (2500.0 - 1010.0) * 9.81 * 0.58;
     EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[0], spec.settledContacts.coeffs, spec.model), weight * 0.041, 1e-6);
-    EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[150 * 20 + 29], spec.settledContacts.coeffs, spec.model), weight * 0.001, 1e-6);
+    EXPECT_NEAR(gc::closures::settledElasticPressure(0.58, onset[nx * 20 + 29], spec.settledContacts.coeffs, spec.model), weight * 0.001, 1e-6);
     EXPECT_DOUBLE_EQ(onset[30], spec.model.c0);          // x = 6.1 cm
-    EXPECT_DOUBLE_EQ(onset[150 * 21], spec.model.c0);    // y = 4.3 cm
+    EXPECT_DOUBLE_EQ(onset[nx * 21], spec.model.c0);     // y = 4.3 cm
     const auto files = gc::caseFiles(spec);
-    EXPECT_NE(files.at("0/cContactOnset").find("internalField   nonuniform List<scalar>\n7500\n("),
+    EXPECT_NE(files.at("0/cContactOnset").find(fmt::format("internalField   nonuniform List<scalar>\n{}\n(", onset.size())),
               std::string::npos);
     EXPECT_NE(files.at("constant/granularProperties").find("dilation_strain 0.3;"), std::string::npos);
     // The loose column, 4.8 cm at 0.553: Eq. (13) from c_o carries 90 Pa of
@@ -326,7 +328,7 @@ TEST(CaseWriter, ShearDilationStartsTheColumnFromItsPreparedContacts) {
     const auto looseSpec =
         gc::readCaseSpec(kCases / "case2-loose.ini", {"settled_contacts.active=1", "dilation_strain=0.3"});
     const auto loose = gc::preparedOnsets(looseSpec);
-    ASSERT_EQ(loose.size(), 150u * 50u);
+    ASSERT_EQ(loose.size(), std::size_t(looseSpec.cellsX()) * looseSpec.cellsY());
     for (const double looseOnset : loose) EXPECT_EQ(looseOnset, looseSpec.model.c0);
     const double looseWeight = (2500.0 - 1010.0) * 9.81 * 0.553 * 0.047;
     EXPECT_LT(gc::closures::elasticPressure(0.553, looseSpec.model), 0.25 * looseWeight);

@@ -170,6 +170,27 @@ TEST(Validation, ALongRunIsCheckedForWhereAndWhetherItsFrontStops) {
     EXPECT_EQ(named.count("end_speed"), 0u);
 }
 
+TEST(Validation, GrainsPastTheFineCellsOfAGradedGridFail) {
+    const fs::path run = syntheticRun("fine-mesh");
+    // L(c=0.1) 0.062 and 0.16 m, H(c=0.1) 0.05 and 0.04 m
+    EXPECT_EQ(byName(gc::buildChecks(gc::readRunResults(run), {}, {}, "loose")).count("fine_mesh"), 0u)
+        << "uniform cells: nothing to check";
+    std::ofstream(run / "case-spec.ini") << "case.name = synthetic\nmesh.fine_length = 0.15\n"
+                                         << "mesh.fine_height = 0.06\nmesh.coarse_cell_size = 0.004\n";
+    const auto results = gc::readRunResults(run);
+    EXPECT_NEAR(results.fineLength, 0.15, 1e-12);
+    EXPECT_NEAR(results.fineHeight, 0.06, 1e-12);
+    const auto past = byName(gc::buildChecks(results, {}, {}, "loose")).at("fine_mesh");
+    EXPECT_NEAR(past.error, 0.01, 1e-12);
+    EXPECT_FALSE(past.passed());
+    EXPECT_EQ(gc::statusOf(past), "FAIL");
+    std::ofstream(run / "case-spec.ini") << "case.name = synthetic\nmesh.fine_length = 0.18\n"
+                                         << "mesh.fine_height = 0.06\nmesh.coarse_cell_size = 0.004\n";
+    const auto within = byName(gc::buildChecks(gc::readRunResults(run), {}, {}, "loose")).at("fine_mesh");
+    EXPECT_DOUBLE_EQ(within.error, 0.0);
+    EXPECT_TRUE(within.passed());
+}
+
 TEST(Validation, CommandExitsNonZeroWhenAToleranceFails) {
     const fs::path run = syntheticRun("cli");
     const std::string experiments = GC_REFERENCE_DATA_DIR;

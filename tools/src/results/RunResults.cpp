@@ -1,6 +1,7 @@
 #include "results/RunResults.hpp"
 
 #include "common/Errors.hpp"
+#include "spec/CaseSpec.hpp"
 
 #include <fmt/format.h>
 
@@ -124,6 +125,12 @@ RunResults readRunResults(const fs::path& runDir) {
         throw InputError(fmt::format(
             "{}: no collapseDiagnostics output under postProcessing/collapse (has the run started?)",
             runDir.string()));
+    }
+    if (fs::exists(runDir / "case-spec.ini")) {
+        const CaseSpec spec = readCaseSpec(runDir / "case-spec.ini", {});
+        const auto fineEnd = [](const MeshLine& line) { return line.sections.size() > 1 ? line.sections.front().length : 0.0; };
+        r.fineLength = fineEnd(spec.meshX());
+        r.fineHeight = fineEnd(spec.meshY());
     }
     return r;
 }

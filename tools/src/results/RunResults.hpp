@@ -17,6 +17,10 @@ struct RunResults {
     std::vector<std::vector<double>> rows;     // one per diagnostics write
     // level ("0.5", "0.1") -> time -> profile
     std::map<std::string, std::map<double, std::vector<diagnostics::ProfilePoint>>> profiles;
+    // Where the grid's fine cells end (mesh.fine_length, fine_height; its
+    // case-spec.ini), 0 along a side they cover whole
+    double fineLength = 0;
+    double fineHeight = 0;
 
     // (time, value) of a column; throws InputError naming the column when absent
     std::vector<Point> series(const std::string& column) const;

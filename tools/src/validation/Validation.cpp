@@ -154,6 +154,22 @@ void addRestChecks(std::vector<Check>& checks, const RunResults& run,
     }
 }
 
+// Whether the grains (c >= 0.1) stayed on the fine cells of a graded grid:
+// how far the c = 0.1 contour reached past them, failed above 0, since past
+// them the run is not on the grid it names.
+void addFineMeshCheck(std::vector<Check>& checks, const RunResults& run) {
+    if (run.fineLength <= 0 && run.fineHeight <= 0) return;
+    double past = 0;
+    const auto reach = [&](const char* column, double end) {
+        if (end <= 0) return;
+        for (const auto& p : run.series(column)) past = std::max(past, p.y - end);
+    };
+    reach("L(c=0.1)", run.fineLength);
+    reach("H(c=0.1)", run.fineHeight);
+    checks.push_back({"fine_mesh", "reach of the c = 0.1 contour past the fine cells (mesh.fine_length, fine_height)",
+                      past, 0.0, past, "distance [m]", true, 0.0});
+}
+
 void addMassCheck(std::vector<Check>& checks, const RunResults& run) {
     const auto mass = run.series("solid_mass");
     const double change = std::abs(mass.back().y - mass.front().y) / mass.front().y;
@@ -172,6 +188,7 @@ std::vector<Check> buildChecks(const RunResults& run, const std::vector<Measured
     for (const auto& p : paperChecks(packing)) addPaperCheck(checks, run, paper, packing, p);
     addExperimentChecks(checks, run, experiments, packing);
     addRestChecks(checks, run, experiments, packing);
+    addFineMeshCheck(checks, run);
     addMassCheck(checks, run);
     return checks;
 }
