@@ -49,8 +49,8 @@ run_solver() {
 vector_component() {
     awk -v want="$2" -v comp="$3" '
         /^internalField/ { inside = 1; next }
-        inside && /^[(]/ { n++ }
-        inside && n == want + 1 { gsub(/[()]/, ""); split($0, v, " "); print v[comp]; exit }
+        inside && /^[(]/ && !started { started = 1; next }
+        started { if (n++ == want) { gsub(/[()]/, ""); split($0, v, " "); print v[comp]; exit } }
     ' "$1"
 }
 

@@ -21,8 +21,8 @@ internal_list() {
 }
 (cd "$base.graded" && postProcess -func writeCellCentres -time 0 > log.cellCentres 2>&1) \
     || { cat "$base.graded/log.cellCentres"; exit 1; }
-# centre <index> <component>: a cell centre of blockMesh's mesh
-centre() { internal_list "$base.graded/0/C" | awk -v i="$1" -v k="$2" 'NR == i + 1 { print $k; exit }'; }
+# centre <cell> <component>: a cell centre of blockMesh's mesh
+centre() { vector_component "$base.graded/0/C" "$1" "$2"; }
 check "cells of the graded mesh (122 x 42)" "$(internal_list "$base.graded/0/C" | wc -l)" near "5124:0"
 # x: 90 cells of 2 mm, then 7 growing from 2.2 mm (1.1^7 < 2 > 1.1^8), then
 # 25 of 99.13 / 25 mm; y: 30 of 2 mm, 7 growing, 5 of 19.13 / 5 mm
