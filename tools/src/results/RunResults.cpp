@@ -128,9 +128,8 @@ RunResults readRunResults(const fs::path& runDir) {
     }
     if (fs::exists(runDir / "case-spec.ini")) {
         const CaseSpec spec = readCaseSpec(runDir / "case-spec.ini", {});
-        const auto fineEnd = [](const MeshLine& line) { return line.sections.size() > 1 ? line.sections.front().length : 0.0; };
-        r.fineLength = fineEnd(spec.meshX());
-        r.fineHeight = fineEnd(spec.meshY());
+        r.fineLength = spec.meshX().fineEnd();
+        r.fineHeight = spec.meshY().fineEnd();
     }
     return r;
 }

@@ -187,8 +187,8 @@ int CaseSpec::cellsY() const { return meshY().cells(); }
 std::string CaseSpec::gridDescription() const {
     const MeshLine x = meshX(), y = meshY();
     std::vector<std::string> fine;
-    if (x.sections.size() > 1) fine.push_back(fmt::format("x < {:g} m", x.sections.front().length));
-    if (y.sections.size() > 1) fine.push_back(fmt::format("y < {:g} m", y.sections.front().length));
+    if (x.fineEnd() > 0) fine.push_back(fmt::format("x < {:g} m", x.fineEnd()));
+    if (y.fineEnd() > 0) fine.push_back(fmt::format("y < {:g} m", y.fineEnd()));
     std::string text = fmt::format("{} x {} cells of {:g} m", x.cells(), y.cells(), cellSize);
     if (fine.empty()) return text;
     return text + fmt::format(" over {}, growing to {:g} m beyond", fmt::join(fine, " and "), grading.coarseCellSize);

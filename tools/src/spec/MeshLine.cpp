@@ -12,6 +12,8 @@ int MeshLine::cells() const {
     return n;
 }
 
+double MeshLine::fineEnd() const { return sections.size() > 1 ? sections.front().length : 0.0; }
+
 std::vector<double> MeshLine::centres() const {
     std::vector<double> result;
     double edge = 0;

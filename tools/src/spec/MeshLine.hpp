@@ -26,6 +26,8 @@ struct MeshLine {
     std::vector<MeshSection> sections;
 
     int cells() const;
+    // Where the cells of the grid's size end; 0 when they fill the line
+    double fineEnd() const;
     // The cell centres from the wall at 0, as blockMesh places them
     std::vector<double> centres() const;
     // blockMesh's grading of the line: "1", or the sections' list
