@@ -32,6 +32,7 @@ add_library(gc_pipeline STATIC
     src/validation/Validation.cpp
     src/report/ClosureSeries.cpp
     src/report/FieldFigures.cpp
+    src/report/FineCellsNote.cpp
     src/report/Report.cpp
     src/studies/Benchmark.cpp
     src/studies/Calibration.cpp

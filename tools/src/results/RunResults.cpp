@@ -98,6 +98,17 @@ const std::vector<diagnostics::ProfilePoint>* RunResults::profileNear(const std:
     return best;
 }
 
+double RunResults::reachPastFineCells() const {
+    double past = 0;
+    const auto reach = [&](const char* column, double end) {
+        if (end <= 0) return;
+        for (const auto& p : series(column)) past = std::max(past, p.y - end);
+    };
+    reach("L(c=0.1)", fineLength);
+    reach("H(c=0.1)", fineHeight);
+    return past;
+}
+
 RunResults readRunResults(const fs::path& runDir) {
     const fs::path base = runDir / "postProcessing" / "collapse";
     std::vector<fs::path> starts;

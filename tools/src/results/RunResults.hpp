@@ -27,6 +27,9 @@ struct RunResults {
     // The profile of `level` written closest to `time`, if within `tolerance`
     const std::vector<diagnostics::ProfilePoint>* profileNear(const std::string& level, double time,
                                                               double tolerance) const;
+    // How far the c = 0.1 contour reached past the fine cells over the run
+    // [m]: 0 on a uniform grid or while the grains stayed on them
+    double reachPastFineCells() const;
 };
 
 // Reads <runDir>/postProcessing/collapse/<t0>/ (every start time, in order,

@@ -159,13 +159,7 @@ void addRestChecks(std::vector<Check>& checks, const RunResults& run,
 // them the run is not on the grid it names.
 void addFineMeshCheck(std::vector<Check>& checks, const RunResults& run) {
     if (run.fineLength <= 0 && run.fineHeight <= 0) return;
-    double past = 0;
-    const auto reach = [&](const char* column, double end) {
-        if (end <= 0) return;
-        for (const auto& p : run.series(column)) past = std::max(past, p.y - end);
-    };
-    reach("L(c=0.1)", run.fineLength);
-    reach("H(c=0.1)", run.fineHeight);
+    const double past = run.reachPastFineCells();
     checks.push_back({"fine_mesh", "reach of the c = 0.1 contour past the fine cells (mesh.fine_length, fine_height)",
                       past, 0.0, past, "distance [m]", true, 0.0});
 }

@@ -44,6 +44,10 @@ struct Setup {
 
 std::string otherPacking(const std::string& packing) { return packing == "loose" ? "dense" : "loose"; }
 
+fs::path runFolder(const Setup& s, const std::string& name) { return s.out / "runs" / name; }
+
+std::string evaluationName(int index) { return fmt::format("eval{:04d}", index); }
+
 // Runs the packing's spec with `varied` in <out>/runs/<name>; its misfit, NaN
 // when it failed, and nothing when interrupted.
 std::optional<double> misfitOf(const Setup& s, const std::string& packing, const std::vector<std::string>& varied,
@@ -51,7 +55,7 @@ std::optional<double> misfitOf(const Setup& s, const std::string& packing, const
     auto overrides = s.overrides;
     overrides.insert(overrides.end(), varied.begin(), varied.end());
     overrides.push_back(fmt::format("time.end={:g}", end));
-    const fs::path dir = s.out / "runs" / name;
+    const fs::path dir = runFolder(s, name);
     fs::create_directories(dir.parent_path());
     writeCase(readCaseSpec(fs::path(cases) / packingCase(packing).spec, overrides), dir);
     const RunSummary summary = runCases({dir}, s.run, ctx.out, InterruptGuard::requested());
@@ -159,7 +163,7 @@ int calibrateCampaign(const Args& args, Context& ctx) {
     int index = 0;
     bool stopped = false;
     const auto objective = [&](const UnitPoint& u) {
-        const std::string name = fmt::format("eval{:04d}", index++);
+        const std::string name = evaluationName(index++);
         if (stopped) return std::nan("");  // interrupted: nothing more is written
         const auto varied = factorOverrides(factors, u);
         const auto misfit = misfitOf(s, packing, varied, name, fitEnd, common.cases, ctx);
@@ -179,8 +183,9 @@ int calibrateCampaign(const Args& args, Context& ctx) {
                         canonicalText(readCaseSpec(specFile, fittedOverrides)));
 
     // The other packing with the spec's values and with the fitted ones
-    const auto otherBase = misfitOf(s, other, {}, "check-" + other + "-base", checkEnd, common.cases, ctx);
-    const auto otherFitted = misfitOf(s, other, fitted, "check-" + other + "-fitted", checkEnd, common.cases, ctx);
+    const std::string checkBase = "check-" + other + "-base", checkFitted = "check-" + other + "-fitted";
+    const auto otherBase = misfitOf(s, other, {}, checkBase, checkEnd, common.cases, ctx);
+    const auto otherFitted = misfitOf(s, other, fitted, checkFitted, checkEnd, common.cases, ctx);
     if (!otherBase || !otherFitted) return static_cast<int>(ExitCode::Interrupted);
 
     const std::string name = "calibration-" + packing;
@@ -188,7 +193,10 @@ int calibrateCampaign(const Args& args, Context& ctx) {
                                             evaluations, *otherBase, *otherFitted},
                                            history, *best, name);
     misfitFigure(history, out, name);
-    publishCampaignPage(out, name, md, RunSummary{}, history.size() + 2, ctx);
+    std::vector<fs::path> runs;
+    for (int i = 0; i < index; ++i) runs.push_back(runFolder(s, evaluationName(i)));
+    for (const auto& check : {checkBase, checkFitted}) runs.push_back(runFolder(s, check));
+    publishCampaignPage(out, name, md, RunSummary{}, runs, ctx);
     return 0;
 }
 

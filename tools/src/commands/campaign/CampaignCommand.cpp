@@ -9,6 +9,7 @@
 #include "common/Errors.hpp"
 #include "common/Table.hpp"
 #include "report/FieldFigures.hpp"
+#include "report/FineCellsNote.hpp"
 #include "report/Report.hpp"
 #include "results/Extraction.hpp"
 #include "results/RunResults.hpp"
@@ -149,12 +150,13 @@ std::vector<double> finishedRunValues(const fs::path& run, const std::vector<std
 }
 
 void publishCampaignPage(const fs::path& out, const std::string& name, const std::string& md,
-                         const RunSummary& summary, std::size_t runs, Context& ctx) {
-    writeFileAtomically(out / (name + ".md"), md);
-    writeFileAtomically(out / (name + ".html"), markdownToHtml(md));
-    fmt::print(ctx.out, "{}\nwrote {}\n", md, (out / (name + ".md")).string());
+                         const RunSummary& summary, const std::vector<fs::path>& runs, Context& ctx) {
+    const std::string page = md + fineCellsNote(runs);
+    writeFileAtomically(out / (name + ".md"), page);
+    writeFileAtomically(out / (name + ".html"), markdownToHtml(page));
+    fmt::print(ctx.out, "{}\nwrote {}\n", page, (out / (name + ".md")).string());
     if (summary.failed > 0) {
-        throw Failure(fmt::format("{} of {} runs failed (their rows show -)", summary.failed, runs));
+        throw Failure(fmt::format("{} of {} runs failed (their rows show -)", summary.failed, runs.size()));
     }
 }
 

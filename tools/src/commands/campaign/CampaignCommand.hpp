@@ -47,11 +47,12 @@ void addCampaignOptions(po::options_description& desc, CampaignOptions& options)
 // names the holder, before it writes anything.
 CaseLock lockCampaignFolder(const std::filesystem::path& out);
 
-// Writes <out>/<name>.md and .html, prints the page, and throws Failure
-// when some of the `runs` runs failed (the page shows their rows as -).
+// Writes <out>/<name>.md and .html, `md` then fineCellsNote(runs)
+// (report/FineCellsNote.hpp), prints the page, and throws Failure when some
+// of the `runs` failed (the page shows their rows as -).
 void publishCampaignPage(const std::filesystem::path& out, const std::string& name,
-                         const std::string& md, const RunSummary& summary, std::size_t runs,
-                         Context& ctx);
+                         const std::string& md, const RunSummary& summary,
+                         const std::vector<std::filesystem::path>& runs, Context& ctx);
 
 // Columns of a finished run's diagnostics at time t, read once; NaN when
 // the run is not done, ended before t, or predates the column.

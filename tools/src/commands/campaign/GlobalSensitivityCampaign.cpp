@@ -71,6 +71,13 @@ std::vector<double> paperSpreads(const GlobalOptions& o, const std::vector<Paper
 
 double reportTime(const GlobalOptions& o) { return o.time > 0 ? o.time : packingCase(o.packing).time; }
 
+// The run folder of each of `count` points: <out>/runs/<name><n>.
+std::vector<fs::path> pointRuns(const GlobalOptions& o, const std::string& name, std::size_t count) {
+    std::vector<fs::path> runs;
+    for (std::size_t n = 0; n < count; ++n) runs.push_back(fs::path(o.out) / "runs" / fmt::format("{}{:04d}", name, n));
+    return runs;
+}
+
 // The responses at each point (NaN where the run failed), after writing
 // and running a case per point; the plan's points and their values go to
 // <out>/<name>-samples.csv. Empty when interrupted (a rerun resumes).
@@ -79,16 +86,15 @@ std::vector<std::vector<double>> runPoints(const GlobalOptions& o, const std::ve
                                            const RunOptions& runOptions, RunSummary& summary, Context& ctx) {
     const PackingCase packed = packingCase(o.packing);
     const double t = reportTime(o);
-    std::vector<fs::path> runs;
+    const std::vector<fs::path> runs = pointRuns(o, name, points.size());
     for (std::size_t n = 0; n < points.size(); ++n) {  // every spec is checked before any run starts
         auto overrides = o.overrides;
         const auto varied = factorOverrides(factors, points[n]);
         overrides.insert(overrides.end(), varied.begin(), varied.end());
         overrides.push_back(fmt::format("mesh.cell_size={:.17g}", o.cellSize));
         overrides.push_back(fmt::format("time.end={:g}", t));
-        runs.push_back(fs::path(o.out) / "runs" / fmt::format("{}{:04d}", name, n));
-        fs::create_directories(runs.back().parent_path());
-        writeCase(readCaseSpec(fs::path(o.common.cases) / packed.spec, overrides), runs.back());
+        fs::create_directories(runs[n].parent_path());
+        writeCase(readCaseSpec(fs::path(o.common.cases) / packed.spec, overrides), runs[n]);
     }
     InterruptGuard guard;
     summary = runCases(runs, runOptions, ctx.out, InterruptGuard::requested());
@@ -249,7 +255,7 @@ int morrisCampaign(const Args& args, Context& ctx) {
           "the rows that vary the factor alone (Table 3 or 4).\n";
     md += fmt::format("\n![mu* of each factor]({}.png)\n", name);
     barChart(chart, o.out, name, "Morris mu* [cm per range]", names(factors), false);
-    publishCampaignPage(o.out, name, md, summary, points.size(), ctx);
+    publishCampaignPage(o.out, name, md, summary, pointRuns(o, "morris", points.size()), ctx);
     return 0;
 }
 
@@ -307,7 +313,7 @@ int sobolCampaign(const Args& args, Context& ctx) {
         md += fmt::format("| {} | {} | {:.2f} | {} |\n", factors[i].name, rank[i], oneAtATime[i], paperRank[i]);
     }
     md += predictionSpread(values, plan.A.size(), o.out, name);
-    publishCampaignPage(o.out, name, md, summary, plan.points().size(), ctx);
+    publishCampaignPage(o.out, name, md, summary, pointRuns(o, "sobol", plan.points().size()), ctx);
     return 0;
 }
 

@@ -192,7 +192,7 @@ int runRefinementStudy(const RefinementAxis& axis, const std::vector<RefinementL
                      "(r^p - 1).\n" +
                      fmt::format("\n![H and L against the {}]({}.png)\n", axis.symbol, axis.name);
     refinementFigure(axis, runs, extrapolated, out);
-    publishCampaignPage(out, axis.name, md, summary, runs.size(), ctx);
+    publishCampaignPage(out, axis.name, md, summary, dirs, ctx);
     return 0;
 }
 

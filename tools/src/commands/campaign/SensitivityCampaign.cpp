@@ -148,7 +148,7 @@ int sensitivityCampaign(const Args& args, Context& ctx) {
     if (!skipped.empty()) md += "\nNot run:\n\n- " + fmt::format("{}", fmt::join(skipped, "\n- ")) + "\n";
     md += fmt::format("\n![L over each parameter's range]({}.png)\n", name);
     tornado(outcomes, out, name);
-    publishCampaignPage(out, name, md, summary, runs.size(), ctx);
+    publishCampaignPage(out, name, md, summary, runs, ctx);
     return 0;
 }
 
