@@ -216,7 +216,8 @@ int morrisCampaign(const Args& args, Context& ctx) {
     std::vector<UnitPoint> points;
     for (const auto& t : plan.trajectories) points.insert(points.end(), t.begin(), t.end());
     RunSummary summary;
-    const auto values = runPoints(o, factors, points, "morris", runOptions, summary, ctx);
+    const std::string runPrefix = "morris";  // runs/morris<n>
+    const auto values = runPoints(o, factors, points, runPrefix, runOptions, summary, ctx);
     if (values.empty()) return static_cast<int>(ExitCode::Interrupted);
 
     const std::string name = "morris-" + o.packing;
@@ -255,7 +256,7 @@ int morrisCampaign(const Args& args, Context& ctx) {
           "the rows that vary the factor alone (Table 3 or 4).\n";
     md += fmt::format("\n![mu* of each factor]({}.png)\n", name);
     barChart(chart, o.out, name, "Morris mu* [cm per range]", names(factors), false);
-    publishCampaignPage(o.out, name, md, summary, pointRuns(o, "morris", points.size()), ctx);
+    publishCampaignPage(o.out, name, md, summary, pointRuns(o, runPrefix, points.size()), ctx);
     return 0;
 }
 
@@ -276,7 +277,8 @@ int sobolCampaign(const Args& args, Context& ctx) {
     const CaseLock folder = lockCampaignFolder(o.out);
     const SaltelliPlan plan = saltelliPlan(static_cast<int>(factors.size()), samples, o.seed);
     RunSummary summary;
-    const auto values = runPoints(o, factors, plan.points(), "sobol", runOptions, summary, ctx);
+    const std::string runPrefix = "sobol";  // runs/sobol<n>
+    const auto values = runPoints(o, factors, plan.points(), runPrefix, runOptions, summary, ctx);
     if (values.empty()) return static_cast<int>(ExitCode::Interrupted);
 
     const std::string name = "sobol-" + o.packing;
@@ -313,7 +315,7 @@ int sobolCampaign(const Args& args, Context& ctx) {
         md += fmt::format("| {} | {} | {:.2f} | {} |\n", factors[i].name, rank[i], oneAtATime[i], paperRank[i]);
     }
     md += predictionSpread(values, plan.A.size(), o.out, name);
-    publishCampaignPage(o.out, name, md, summary, pointRuns(o, "sobol", plan.points().size()), ctx);
+    publishCampaignPage(o.out, name, md, summary, pointRuns(o, runPrefix, plan.points().size()), ctx);
     return 0;
 }
 
