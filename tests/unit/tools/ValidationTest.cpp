@@ -114,11 +114,20 @@ TEST(Validation, TheTopIsCheckedWhereTheMeasuredSurfaceIsFlat) {
     EXPECT_NEAR(top.error, top.reference - top.value, 1e-12);
     EXPECT_NE(top.description.find("x <= 2.00 cm"), std::string::npos) << top.description;
 
+    // The mean hides how far the corner has fallen: the worst point is x = 2 cm
+    const auto& worst = named.at("top_worst@0.66");
+    EXPECT_NEAR(worst.value, 0.026, 1e-12);
+    EXPECT_NEAR(worst.reference, 0.0302, 1e-12);
+    EXPECT_NEAR(worst.error, 0.0042, 1e-12);
+    EXPECT_GT(worst.error, top.error);
+    EXPECT_NE(worst.description.find("x = 2.00 of <= 2.00 cm"), std::string::npos) << worst.description;
+
     // A surface that falls from the wall on has no top to keep
     const gc::MeasuredSeries slope{"loose.profile.0.66", gc::MeasuredSeries::Kind::Profile, "loose", 0.66, false,
                                    "", {{0.0, 0.031}, {0.01, 0.0295}, {0.02, 0.028}}};
     named = byName(gc::buildChecks(run, {slope}, {}, "loose"));
     EXPECT_EQ(named.count("top_height@0.66"), 0u);
+    EXPECT_EQ(named.count("top_worst@0.66"), 0u);
     EXPECT_EQ(named.count("profile_rms@0.66"), 1u);
 }
 

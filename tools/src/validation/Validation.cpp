@@ -72,21 +72,37 @@ std::vector<Point> flatTop(const std::vector<Point>& surface) {
 }
 
 // How well the deposit keeps its top: the mean height of c = 0.5 over the
-// measured flat top against the measured mean there.
-void addTopCheck(std::vector<Check>& checks, const MeasuredSeries& m,
-                 const std::vector<diagnostics::ProfilePoint>& profile) {
+// measured flat top against the measured mean there, and the point of the
+// flat top where the two lie furthest apart (a mean can hide a slumped
+// corner behind a standing wall side).
+void addTopChecks(std::vector<Check>& checks, const MeasuredSeries& m,
+                  const std::vector<diagnostics::ProfilePoint>& profile) {
     const auto flat = flatTop(m.points);
     if (flat.empty()) return;
     double measured = 0;
     double simulated = 0;
+    const Point* worst = nullptr;
+    double worstGap = -1;
     for (const auto& p : flat) {
+        const double h = diagnostics::profileHeightAt(profile, p.x);
         measured += p.y / flat.size();
-        simulated += diagnostics::profileHeightAt(profile, p.x) / flat.size();
+        simulated += h / flat.size();
+        if (std::abs(h - p.y) > worstGap) {
+            worstGap = std::abs(h - p.y);
+            worst = &p;
+        }
     }
+    const double flatEnd = 100 * flat.back().x;
     checks.push_back({fmt::format("top_height@{:g}", m.time),
                       fmt::format("mean h(x) of c = 0.5 over the measured flat top (x <= {:.2f} cm) at {:g} s",
-                                  100 * flat.back().x, m.time),
+                                  flatEnd, m.time),
                       simulated, measured, std::abs(simulated - measured), "distance [m]", true, {}});
+    checks.push_back({fmt::format("top_worst@{:g}", m.time),
+                      fmt::format("h(x) of c = 0.5 where it lies furthest from the measured flat top "
+                                  "(x = {:.2f} of <= {:.2f} cm) at {:g} s",
+                                  100 * worst->x, flatEnd, m.time),
+                      diagnostics::profileHeightAt(profile, worst->x), worst->y, worstGap, "distance [m]", true,
+                      {}});
 }
 
 void addExperimentChecks(std::vector<Check>& checks, const RunResults& run,
@@ -104,7 +120,7 @@ void addExperimentChecks(std::vector<Check>& checks, const RunResults& run,
             checks.push_back({fmt::format("profile_rms@{:g}", m.time),
                               fmt::format("h(x) of c = 0.5 against the free surface at {:g} s", m.time),
                               kNaN, kNaN, norms.rms, "rms [m]", true, {}});
-            addTopCheck(checks, m, *profile);
+            addTopChecks(checks, m, *profile);
         }
     }
 }
