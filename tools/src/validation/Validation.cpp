@@ -82,14 +82,14 @@ void addTopChecks(std::vector<Check>& checks, const MeasuredSeries& m,
     double measured = 0;
     double simulated = 0;
     const Point* worst = nullptr;
-    double worstGap = -1;
+    double worstHeight = 0;  // the run's h(x) at worst->x
     for (const auto& p : flat) {
         const double h = diagnostics::profileHeightAt(profile, p.x);
         measured += p.y / flat.size();
         simulated += h / flat.size();
-        if (std::abs(h - p.y) > worstGap) {
-            worstGap = std::abs(h - p.y);
+        if (!worst || std::abs(h - p.y) > std::abs(worstHeight - worst->y)) {
             worst = &p;
+            worstHeight = h;
         }
     }
     const double flatEnd = 100 * flat.back().x;
@@ -101,8 +101,7 @@ void addTopChecks(std::vector<Check>& checks, const MeasuredSeries& m,
                       fmt::format("h(x) of c = 0.5 where it lies furthest from the measured flat top "
                                   "(x = {:.2f} of <= {:.2f} cm) at {:g} s",
                                   100 * worst->x, flatEnd, m.time),
-                      diagnostics::profileHeightAt(profile, worst->x), worst->y, worstGap, "distance [m]", true,
-                      {}});
+                      worstHeight, worst->y, std::abs(worstHeight - worst->y), "distance [m]", true, {}});
 }
 
 void addExperimentChecks(std::vector<Check>& checks, const RunResults& run,
