@@ -42,6 +42,7 @@ add_library(gc_pipeline STATIC
     src/studies/Sensitivity.cpp
     src/studies/SobolIndices.cpp
     src/studies/TimeToSolution.cpp
+    src/cli/ArgumentFiles.cpp
     src/cli/Command.cpp
     src/cli/EngineOptions.cpp
     src/cli/Interrupt.cpp

@@ -211,3 +211,59 @@ TEST(Cli, ARenamedSpecKeyIsRefusedWithItsNewName) {
     EXPECT_NE(r.err.find("key 'regularisation.nuMax' is now 'regularisation.nu_max'"), std::string::npos) << r.err;
 }
 
+
+namespace {
+
+// What `collapse generate` wrote for a case spec and the arguments after it,
+// read back from the case's record of its spec (empty when it failed).
+std::string generatedSpec(const std::filesystem::path& dir, const std::string& spec,
+                          const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"generate", (std::filesystem::path(GC_SOURCE_DIR) / "cases" / spec).string(),
+                                     "--out", (dir / "case").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::filesystem::remove_all(dir / "case");
+    if (collapse(args).code != 0) return {};
+    std::ifstream in(dir / "case" / "case-spec.ini");
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+TEST(Cli, AnArgumentFileStandsForTheArgumentsWrittenInIt) {
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "gc-cli-argfile";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "study.args") << "# a study's settings\n\n--set regularisation.packing_compression=4\n"
+                                      << "   --set regularisation.packing_compression_cells=1 --set time.end=3\n";
+    const auto fromFile = generatedSpec(dir, "case3-dense.ini", {"@" + (dir / "study.args").string()});
+    ASSERT_FALSE(fromFile.empty());
+    EXPECT_NE(fromFile.find("regularisation.packing_compression = 4\n"), std::string::npos) << fromFile;
+    EXPECT_NE(fromFile.find("time.end = 3\n"), std::string::npos) << fromFile;
+    EXPECT_EQ(fromFile, generatedSpec(dir, "case3-dense.ini", {"--set", "regularisation.packing_compression=4", "--set",
+                                            "regularisation.packing_compression_cells=1", "--set", "time.end=3"}));
+}
+
+TEST(Cli, AnArgumentFileThatCannotBeReadOrNamesAnotherIsRefusedByName) {
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "gc-cli-argfile-bad";
+    std::filesystem::create_directories(dir);
+    auto r = collapse({"spec", "@" + (dir / "missing.args").string()});
+    EXPECT_EQ(r.code, kInvalid);
+    EXPECT_NE(r.err.find("argument file '" + (dir / "missing.args").string() + "' cannot be read"),
+              std::string::npos)
+        << r.err;
+    std::ofstream(dir / "outer.args") << "--set time.end=3\n@inner.args\n";
+    r = collapse({"spec", "@" + (dir / "outer.args").string()});
+    EXPECT_EQ(r.code, kInvalid);
+    EXPECT_NE(r.err.find("outer.args', line 2: '@inner.args' names another argument file"), std::string::npos)
+        << r.err;
+}
+
+TEST(Cli, TheShippedSettingsFilesAreValidOptionsOfEveryCase) {
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "gc-cli-shipped-args";
+    std::filesystem::create_directories(dir);
+    const auto options = std::filesystem::path(GC_SOURCE_DIR) / "cases" / "options";
+    for (const auto& file : std::filesystem::directory_iterator(options)) {
+        for (const auto* spec : {"case2-loose.ini", "case3-dense.ini"}) {
+            EXPECT_FALSE(generatedSpec(dir, spec, {"@" + file.path().string()}).empty()) << file.path() << ", " << spec;
+        }
+    }
+}

@@ -1,5 +1,6 @@
 #include "app/Collapse.hpp"
 
+#include "cli/ArgumentFiles.hpp"
 #include "closures/Parameters.hpp"
 #include "common/Errors.hpp"
 
@@ -59,7 +60,7 @@ int run(const Args& args, Context& ctx) {
         return static_cast<int>(code);
     };
     try {
-        return dispatch(topLevelCommands(), "collapse", args, ctx);
+        return dispatch(topLevelCommands(), "collapse", expandArgumentFiles(args), ctx);
     } catch (const UsageError& e) {
         const int code = fail(ExitCode::Usage, e.what());
         if (!e.usage().empty()) fmt::print(ctx.err, "{}\n", e.usage());

@@ -14,7 +14,9 @@ namespace {
 void printHelp(const std::vector<Command>& table, const std::string& program, std::ostream& os) {
     fmt::print(os, "usage: {} <command> [options]\n\ncommands:\n", program);
     for (const auto& c : table) fmt::print(os, "  {:<12} {}\n", c.name, c.summary);
-    fmt::print(os, "\n'{} <command> --help' shows a command's options.\n", program);
+    fmt::print(os, "\n'{} <command> --help' shows a command's options; '@FILE' anywhere stands for\n"
+                   "the arguments written in FILE (one or more a line, '#' starts a comment line).\n",
+               program);
 }
 
 std::vector<std::string> namesOf(const std::vector<Command>& table) {
