@@ -198,6 +198,14 @@ TEST(CaseWriter, MixturePredictorSwitchesPredictorAndSimplecTogether) {
     EXPECT_NE(off.at("system/fvSolution").find("consistent          no;"), std::string::npos);
 }
 
+TEST(CaseWriter, PressureCorrectorsAreTheSolvesOfEachOuterIteration) {
+    const auto one = gc::caseFiles(gc::readCaseSpec(kCases / "case2-loose.ini", {}));
+    EXPECT_NE(one.at("system/fvSolution").find("nCorrectors         1;"), std::string::npos);
+    const auto many = gc::caseFiles(gc::readCaseSpec(kCases / "case2-loose.ini", {"pressure_correctors=12"}));
+    EXPECT_NE(many.at("system/fvSolution").find("nCorrectors         12;"), std::string::npos);
+    EXPECT_THROW(gc::readCaseSpec(kCases / "case2-loose.ini", {"pressure_correctors=0"}), gc::InputError);
+}
+
 TEST(CaseWriter, QuietOuterCorrectorsAreWrittenOnlyWhenOn) {
     const auto off = gc::caseFiles(
         gc::readCaseSpec(kCases / "case3-dense.ini", {"outer_correctors=9", "quiet_outer_correctors=0"}));

@@ -235,11 +235,11 @@ std::string fvSolution(const CaseSpec& s) {
         "    \"(Us|Uf)\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-9; relTol 0.01; }}\n"
         "    \"(Us|Uf)Final\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-9; relTol 0; }}\n"
         "    \"(k|epsilon)(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
-        "}}\n\nPIMPLE\n{{\n    nOuterCorrectors    {};\n{}    nCorrectors         1;\n"
+        "}}\n\nPIMPLE\n{{\n    nOuterCorrectors    {};\n{}    nCorrectors         {};\n"
         "    nNonOrthogonalCorrectors 0;\n    momentumPredictor   {};\n"
         "    consistent          {};\n    fluxMemory          {};\n"
         "    p_rghRefPoint       {};\n    p_rghRefValue       0;\n}}\n",
-        s.time.outerCorrectors, quietOuterControls(s), predictor, predictor,
+        s.time.outerCorrectors, quietOuterControls(s), s.time.pressureCorrectors, predictor, predictor,
         s.time.fluxMemory == 1 ? "courant" : "relative",
         pressureReferencePoint(s));
 }

@@ -54,6 +54,9 @@ struct CaseSpec {
         double maxDeltaT = 1e-3;
         double minDeltaT = 1e-8;
         int outerCorrectors = 3;
+        // Pore-pressure solves of each outer iteration (pEqn.H); the answer
+        // depends on them (docs/numerics.md, "Pressure correctors")
+        int pressureCorrectors = 1;
         // Outer iterations of a step after one in which the dense packing
         // changed by less than quietDeltaC (packingPimpleControl.H); 0: off,
         // every step takes outerCorrectors

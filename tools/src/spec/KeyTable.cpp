@@ -160,6 +160,8 @@ const std::vector<NumericKey> kNumericKeys = {
          "smallest time step: a run that needs less has diverged and stops [s]", "controlDict: minDeltaT"},
         {"time.outer_correctors", GC_FIELD(time.outerCorrectors), {}, Kind::Count,
          "PIMPLE outer iterations of a step", "fvSolution: nOuterCorrectors"},
+        {"time.pressure_correctors", GC_FIELD(time.pressureCorrectors), {}, Kind::Count,
+         "pore-pressure solves of each outer iteration", "fvSolution: nCorrectors"},
         {"time.quiet_outer_correctors", GC_FIELD(time.quietOuterCorrectors), {}, Kind::CountOrOff,
          "outer iterations of a step after one in which the dense packing changed by less than quiet_delta_c; "
          "0: every step takes outer_correctors",
