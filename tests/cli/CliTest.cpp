@@ -1,5 +1,5 @@
-// The CLI's closures commands: values, output formats, and every kind of
-// bad argument with its message and exit status.
+// The CLI: the closures commands' values and output formats, argument files,
+// and every kind of bad argument with its message and exit status.
 #include "app/Collapse.hpp"
 #include "common/Errors.hpp"
 #include "common/Process.hpp"
@@ -27,6 +27,23 @@ Result collapse(std::vector<std::string> args) {
 
 constexpr int kUsage = static_cast<int>(gc::ExitCode::Usage);
 constexpr int kInvalid = static_cast<int>(gc::ExitCode::InvalidInput);
+
+std::string readText(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// What `collapse generate` wrote for a case spec and the arguments after it,
+// read back from the case's record of its spec (empty when it failed).
+std::string generatedSpec(const std::filesystem::path& dir, const std::string& spec,
+                          const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"generate", (std::filesystem::path(GC_SOURCE_DIR) / "cases" / spec).string(),
+                                     "--out", (dir / "case").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::filesystem::remove_all(dir / "case");
+    if (collapse(args).code != 0) return {};
+    return readText(dir / "case" / "case-spec.ini");
+}
 
 }  // namespace
 
@@ -197,8 +214,7 @@ TEST(Cli, SpecListsEveryKeyAndTheDocsPageIsItsMarkdown) {
     EXPECT_NE(text.out.find("regularisation.nu_max"), std::string::npos) << text.out;
     const auto markdown = collapse({"spec", "--markdown"});
     EXPECT_EQ(markdown.code, 0) << markdown.err;
-    std::ifstream page(std::filesystem::path(GC_SOURCE_DIR) / "docs" / "spec-keys.md");
-    const std::string onDisk((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+    const std::string onDisk = readText(std::filesystem::path(GC_SOURCE_DIR) / "docs" / "spec-keys.md");
     EXPECT_EQ(markdown.out, onDisk) << "docs/spec-keys.md is stale: collapse spec --markdown > docs/spec-keys.md";
 }
 
@@ -211,23 +227,6 @@ TEST(Cli, ARenamedSpecKeyIsRefusedWithItsNewName) {
     EXPECT_NE(r.err.find("key 'regularisation.nuMax' is now 'regularisation.nu_max'"), std::string::npos) << r.err;
 }
 
-
-namespace {
-
-// What `collapse generate` wrote for a case spec and the arguments after it,
-// read back from the case's record of its spec (empty when it failed).
-std::string generatedSpec(const std::filesystem::path& dir, const std::string& spec,
-                          const std::vector<std::string>& extra) {
-    std::vector<std::string> args = {"generate", (std::filesystem::path(GC_SOURCE_DIR) / "cases" / spec).string(),
-                                     "--out", (dir / "case").string()};
-    args.insert(args.end(), extra.begin(), extra.end());
-    std::filesystem::remove_all(dir / "case");
-    if (collapse(args).code != 0) return {};
-    std::ifstream in(dir / "case" / "case-spec.ini");
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-}  // namespace
 
 TEST(Cli, AnArgumentFileStandsForTheArgumentsWrittenInIt) {
     const auto dir = std::filesystem::path(::testing::TempDir()) / "gc-cli-argfile";
