@@ -1,6 +1,7 @@
 // Progress that people read at a glance: on a terminal one line per running
 // case, redrawn in place with a bar; in a file or CI's log plain lines only.
 #include "run/ProgressBoard.hpp"
+#include "run/Engine.hpp"
 
 #include <gtest/gtest.h>
 
@@ -45,6 +46,15 @@ TEST(ProgressBar, FillsItsShareOfTheWidth) {
     EXPECT_EQ(gc::progressBar(0.0, 4), "[....]   0 %");
     EXPECT_EQ(gc::progressBar(1.7, 4), "[####] 100 %");
     EXPECT_EQ(gc::progressBar(std::nan(""), 4), "[....]   0 %");  // end time not written yet
+}
+
+TEST_F(ProgressBoardTest, AStepWhoseLogOutgrowsTheTailStillShowsItsTime) {
+    std::ofstream log(run_ / "log.solver");
+    log << "\ndeltaT = 0.001\nTime = 0.75\n\n";
+    for (int i = 0; i < 400; ++i) log << "GAMG:  Solving for p_rgh, Initial residual = 0.01, No Iterations 4\n";
+    log << "ExecutionTime = 9 s  ClockTime = 9 s  ETA = 15 s\n";
+    log.close();
+    EXPECT_EQ(gc::progressLine(run_), "t = 0.75 / 2 s, deltaT = 0.001 s, ETA 15 s");
 }
 
 TEST_F(ProgressBoardTest, PlainLinesInAFile) {

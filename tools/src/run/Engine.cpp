@@ -52,7 +52,16 @@ std::string RunOptions::defaultSolver() {
 }
 
 RunProgress readProgress(const fs::path& caseDir) {
-    const std::string log = readTail(caseDir / kSolverLog, 8192);
+    // A step's log grows with its solves (many pressure correctors write tens
+    // of kilobytes a step): widen the tail until it holds the step's start.
+    const fs::path logFile = caseDir / kSolverLog;
+    std::error_code ec;
+    const auto logSize = fs::file_size(logFile, ec);
+    std::string log;
+    for (std::size_t bytes = 8192;; bytes *= 8) {
+        log = readTail(logFile, bytes);
+        if (ec || bytes >= logSize || log.rfind("\nTime = ") != std::string::npos) break;
+    }
     const std::string control = readTail(caseDir / "system/controlDict", 1 << 16);
     return {lastValueAfter(log, "\nTime = "), lastValueAfter(control, "\nendTime"),
             lastValueAfter(log, "\ndeltaT = "), lastValueAfter(log, "ETA = ")};
