@@ -9,7 +9,7 @@ Description
     components only, as fvMatrix::solve solves each of them (the coupling
     between components is explicit, so a component's solution does not
     depend on whether the others are solved); the other components keep
-    their values. The mixture predictor (momentumEqns.H) needs the
+    their values. The mixture predictor (mixturePredictor.H) needs the
     component along gravity from one matrix and those across it from
     another: solving both matrices whole, as OpenFOAM's solve does, doubled
     its cost (docs/performance.md). Components the mesh does not solve (an

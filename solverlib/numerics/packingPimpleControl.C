@@ -29,12 +29,39 @@ void Foam::packingPimpleControl::readQuietControls()
 }
 
 
+void Foam::packingPimpleControl::readPredictorControls()
+{
+    const dictionary pimpleDict(dict());
+    const word residual(pimpleDict.getOrDefault<word>("predictorResidual", "cell"));
+    if (residual == "cell")
+    {
+        faceResidualShare_ = 0;
+        return;
+    }
+    if (residual != "face")
+    {
+        FatalIOErrorInFunction(pimpleDict)
+            << "predictorResidual " << residual << ": allowed cell or face"
+            << exit(FatalIOError);
+    }
+    faceResidualShare_ = pimpleDict.get<scalar>("predictorRelaxation");
+    if (faceResidualShare_ <= 0 || faceResidualShare_ > 1)
+    {
+        FatalIOErrorInFunction(pimpleDict)
+            << "predictorRelaxation " << faceResidualShare_
+            << ": allowed 0 < predictorRelaxation <= 1"
+            << exit(FatalIOError);
+    }
+}
+
+
 // * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
 
 bool Foam::packingPimpleControl::read()
 {
     pimpleControl::read();
     readQuietControls();
+    readPredictorControls();
     if (quiet_)
     {
         nCorrPIMPLE_ = nQuietCorr_;
@@ -51,14 +78,21 @@ Foam::packingPimpleControl::packingPimpleControl(fvMesh& mesh)
     nQuietCorr_(nCorrPIMPLE_),
     quietDeltaC_(0),
     startTimeIndex_(mesh.time().timeIndex()),
-    quiet_(false)
+    quiet_(false),
+    faceResidualShare_(0)
 {
     readQuietControls();
+    readPredictorControls();
     if (quietDeltaC_ > 0)
     {
         Info<< "PIMPLE: " << nQuietCorr_ << " outer correctors in a step after"
             << " one in which the dense packing changed by less than "
             << quietDeltaC_ << nl << endl;
+    }
+    if (faceResidualShare_ > 0)
+    {
+        Info<< "PIMPLE: the mixture predictor takes " << faceResidualShare_
+            << " of the face system's residual" << nl << endl;
     }
 }
 

@@ -7,7 +7,8 @@ Class
 Description
     PIMPLE control whose outer loop follows the packing: nOuterCorrectors
     iterations while a dense packing changes fast, nQuietOuterCorrectors
-    once it changes slowly.
+    once it changes slowly, and which residual the mixture predictor
+    reduces.
 
     The outer iterations undo the lag of the face fluxes behind the solid
     mass equation. That lag decides the run while a packing dilates or
@@ -18,6 +19,13 @@ Description
     touch (packingChange.H), is below quietDeltaC; the first step of
     a run, or of a restart, is never quiet.
 
+    predictorResidual: the mixture predictor (mixturePredictor.H) reduces
+    the cells' momentum residual (cell, with the face forces reconstructed)
+    or the face system's of the pressure correctors (face), of which it
+    takes the share predictorRelaxation. With the cells' the iteration of
+    a step stops where the correctors leave it; with the face system's it
+    converges (docs/numerics.md, "The predictor's residual").
+
 Usage
     In system/fvSolution:
     \verbatim
@@ -26,6 +34,8 @@ Usage
         nOuterCorrectors        3;
         nQuietOuterCorrectors   1;      // nOuterCorrectors when absent
         quietDeltaC             5e-5;   // needed with nQuietOuterCorrectors
+        predictorResidual       face;   // cell when absent
+        predictorRelaxation     0.5;    // needed with face: 0 < share <= 1
     }
     \endverbatim
     and in the solver, before each step:
@@ -68,11 +78,18 @@ class packingPimpleControl
         //- Whether the coming step is quiet
         bool quiet_;
 
+        //- Share of the face system's residual the mixture predictor takes;
+        //  0: it takes the cells' residual
+        scalar faceResidualShare_;
+
 
     // Private Member Functions
 
         //- Read nQuietOuterCorrectors and quietDeltaC
         void readQuietControls();
+
+        //- Read predictorResidual and predictorRelaxation
+        void readPredictorControls();
 
 
 protected:
@@ -103,6 +120,13 @@ public:
         bool quiet() const
         {
             return quiet_;
+        }
+
+        //- Share of the face system's residual the mixture predictor
+        //  takes; 0 where it takes the cells'
+        scalar faceResidualShare() const
+        {
+            return faceResidualShare_;
         }
 
         //- Set the coming step's outer iterations from the largest change

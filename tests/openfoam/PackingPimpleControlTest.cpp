@@ -2,7 +2,9 @@
 // after one in which the dense packing changed by less than quietDeltaC
 // takes nQuietOuterCorrectors iterations, its last one final; the first
 // step of a run never does; without the keyword every step takes
-// nOuterCorrectors; bad values are refused with the allowed range.
+// nOuterCorrectors; the mixture predictor takes the cells' residual unless
+// predictorResidual is face, then the share predictorRelaxation of the face
+// system's; bad values are refused with the allowed range.
 #include "OpenFOAMCase.hpp"
 #include "packingPimpleControl.H"
 
@@ -93,4 +95,31 @@ TEST(PackingPimpleControl, BadQuietControlsAreRefusedWithTheAllowedRange) {
     EXPECT_THROW(Foam::packingPimpleControl pimple(meshWithPimple("nOuterCorrectors 3; nQuietOuterCorrectors 1;")),
                  Foam::error)
         << "quietDeltaC is needed with nQuietOuterCorrectors";
+}
+
+TEST(PackingPimpleControl, ThePredictorTakesTheCellsResidualUnlessTheFacesIsNamed) {
+    Foam::packingPimpleControl cells(meshWithPimple("nOuterCorrectors 3;"));
+    EXPECT_EQ(cells.faceResidualShare(), 0);
+    Foam::packingPimpleControl faces(
+        meshWithPimple("nOuterCorrectors 3; predictorResidual face; predictorRelaxation 0.5;"));
+    EXPECT_EQ(faces.faceResidualShare(), 0.5);
+}
+
+TEST(PackingPimpleControl, BadPredictorControlsAreRefusedWithTheAllowedRange) {
+    const std::pair<const char*, const char*> cases[] = {
+        {"nOuterCorrectors 3; predictorResidual faces;", "allowed cell or face"},
+        {"nOuterCorrectors 3; predictorResidual face; predictorRelaxation 0;",
+         "allowed 0 < predictorRelaxation <= 1"},
+        {"nOuterCorrectors 3; predictorResidual face; predictorRelaxation 1.2;",
+         "allowed 0 < predictorRelaxation <= 1"},
+    };
+    for (const auto& [pimpleDict, allowed] : cases) {
+        Foam::fvMesh& mesh = meshWithPimple(pimpleDict);
+        try {
+            Foam::packingPimpleControl pimple(mesh);
+            ADD_FAILURE() << "accepted: " << pimpleDict;
+        } catch (const Foam::error& e) {
+            EXPECT_NE(std::string(e.message()).find(allowed), std::string::npos) << e.message();
+        }
+    }
 }

@@ -31,7 +31,7 @@ granularRheology rheology(mesh, granularProperties, material, g.value());
 const vector gHat(g.value()/mag(g.value()));
 const surfaceScalarField filmShare("filmShare", 1 - sqr((mesh.Sf()/mesh.magSf()) & gHat));
 // The coordinate axis gravity lies along (-1: none) and the others: the
-// mixture predictor solves them from different matrices (momentumEqns.H)
+// mixture predictor solves them from different matrices (mixturePredictor.H)
 const label gAxis(gravityAxis(gHat));
 labelList acrossGravity;
 for (label cmpt = 0; cmpt < label(vector::nComponents); ++cmpt)

@@ -112,6 +112,11 @@ int main(int argc, char *argv[])
             addProfiling(momentum, "granularTwoPhaseFoam::momentum");
             #include "momentumEqns.H"
             #include "faceCoefficients.H"
+            #include "faceMomentum.H"
+            if (pimple.momentumPredictor())
+            {
+                #include "mixturePredictor.H"
+            }
             endProfiling(momentum);
 
             // 4. Pore pressure and fluxes, drag implicit for both phases

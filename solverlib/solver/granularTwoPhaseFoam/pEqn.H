@@ -2,35 +2,13 @@
 // (faceCoefficients.H), the flux of each phase is linear in snGrad(p_d);
 // the mixture flux c u_s + (1 - c) u_f must be divergence-free (sum of
 // Eqs. (1) and (3) for incompressible phases), which gives the pressure
-// equation (SIMPLEC with the mixture predictor of momentumEqns.H). Cell
+// equation (SIMPLEC with the mixture predictor of mixturePredictor.H). Cell
 // velocities are reconstructed from the face fluxes.
 {
-    // Everything but the pore pressure, as R . S_f per face. ddtCorr puts the
-    // old face flux, not the interpolated old cell velocity, in the time
-    // derivative: without it the pressure absorbs their difference divided
-    // by the time step, and spikes (kPa at 2 mm) on the short steps that land
-    // on write times. How much of it a step keeps: fluxMemory.H.
-    const surfaceScalarField Rs
-    (
-        "Rs",
-        solidFaceValue
-        (
-            AsfFilms*fvc::flux(constrainHbyA(UsEqn.H()/As, Us, p_rgh)),
-            AsfBare*fvc::flux(constrainHbyA(UsEqnBare.H()/AsBare, Us, p_rgh))
-        )
-      + fvc::interpolate(cEff*rhoS)*faceFluxMemory.ddtCorr(Us, phis)
-      + solidBodyForces
-    );
-    const surfaceScalarField Rf
-    (
-        "Rf",
-        Aff*fvc::flux(constrainHbyA(UfEqn.H()/Af, Uf, p_rgh))
-      + fvc::interpolate(alphaF*rhoF)*faceFluxMemory.ddtCorr(Uf, phif)
-      + fluidBodyForces
-    );
+    const phaseFaceForces R(faceForcesWithoutPressure());
 
-    surfaceScalarField phisStar("phisStar", mobility.solid*Rs + mobility.cross*Rf);
-    surfaceScalarField phifStar("phifStar", mobility.fluid*Rf + mobility.cross*Rs);
+    surfaceScalarField phisStar("phisStar", mobility.solid*R.solid + mobility.cross*R.fluid);
+    surfaceScalarField phifStar("phifStar", mobility.fluid*R.fluid + mobility.cross*R.solid);
 
     // Response of each phase's flux to -snGrad(p_d)|S_f|
     const surfaceScalarField DsStandard(solidPressureResponse(mobility));

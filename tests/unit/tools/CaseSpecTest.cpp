@@ -206,6 +206,17 @@ TEST(CaseWriter, PressureCorrectorsAreTheSolvesOfEachOuterIteration) {
     EXPECT_THROW(gc::readCaseSpec(kCases / "case2-loose.ini", {"pressure_correctors=0"}), gc::InputError);
 }
 
+TEST(CaseWriter, ThePredictorsResidualAndItsRelaxation) {
+    const auto cells = gc::caseFiles(gc::readCaseSpec(kCases / "case2-loose.ini", {}));
+    EXPECT_NE(cells.at("system/fvSolution").find("predictorResidual   cell;"), std::string::npos);
+    const auto faces = gc::caseFiles(gc::readCaseSpec(
+        kCases / "case2-loose.ini", {"predictor_face_residual=1", "predictor_relaxation=0.4"}));
+    EXPECT_NE(faces.at("system/fvSolution").find("predictorResidual   face;\n    predictorRelaxation 0.4;"),
+              std::string::npos);
+    EXPECT_THROW(gc::readCaseSpec(kCases / "case2-loose.ini", {"predictor_relaxation=0"}), gc::InputError);
+    EXPECT_THROW(gc::readCaseSpec(kCases / "case2-loose.ini", {"predictor_relaxation=1.5"}), gc::InputError);
+}
+
 TEST(CaseWriter, QuietOuterCorrectorsAreWrittenOnlyWhenOn) {
     const auto off = gc::caseFiles(
         gc::readCaseSpec(kCases / "case3-dense.ini", {"outer_correctors=9", "quiet_outer_correctors=0"}));

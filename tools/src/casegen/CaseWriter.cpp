@@ -237,9 +237,11 @@ std::string fvSolution(const CaseSpec& s) {
         "    \"(k|epsilon)(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
         "}}\n\nPIMPLE\n{{\n    nOuterCorrectors    {};\n{}    nCorrectors         {};\n"
         "    nNonOrthogonalCorrectors 0;\n    momentumPredictor   {};\n"
+        "    predictorResidual   {};\n    predictorRelaxation {:.10g};\n"
         "    consistent          {};\n    fluxMemory          {};\n"
         "    p_rghRefPoint       {};\n    p_rghRefValue       0;\n}}\n",
-        s.time.outerCorrectors, quietOuterControls(s), s.time.pressureCorrectors, predictor, predictor,
+        s.time.outerCorrectors, quietOuterControls(s), s.time.pressureCorrectors, predictor,
+        s.time.predictorFaceResidual == 1 ? "face" : "cell", s.time.predictorRelaxation, predictor,
         s.time.fluxMemory == 1 ? "courant" : "relative",
         pressureReferencePoint(s));
 }

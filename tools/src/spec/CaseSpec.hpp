@@ -63,6 +63,11 @@ struct CaseSpec {
         int quietOuterCorrectors = 1;
         double quietDeltaC = 5e-5;
         int mixturePredictor = 1;  // 1: mixture predictor + SIMPLEC, 0: neither
+        // The mixture predictor's residual: 0 the cells' (reconstructed face
+        // forces), 1 the face system's, of which it takes predictorRelaxation
+        // (mixturePredictor.H; docs/numerics.md, "The predictor's residual")
+        int predictorFaceResidual = 0;
+        double predictorRelaxation = 0.5;
         int fluxMemory = 0;        // the old face flux's share: 0 relative (v1912's), 1 courant
         // The run ends before `end` once no front (L of c = 0.5, 0.1) has
         // moved by restDistance [m] over the last restWindow [s]; 0: at end

@@ -170,6 +170,13 @@ const std::vector<NumericKey> kNumericKeys = {
          "largest change of c in a step, where grains touch, after which a step is quiet", "fvSolution: quietDeltaC"},
         {"time.mixture_predictor", GC_FIELD(time.mixturePredictor), {}, Kind::Switch,
          "1: the mixture momentum predictor with SIMPLEC; 0: neither", "fvSolution: momentumPredictor"},
+        {"time.predictor_face_residual", GC_FIELD(time.predictorFaceResidual), {}, Kind::Switch,
+         "the residual the mixture predictor reduces: 0, the cells' (reconstructed face forces); 1, the face "
+         "system's of the pressure correctors, which converges the step's iteration",
+         "fvSolution: predictorResidual"},
+        {"time.predictor_relaxation", GC_FIELD(time.predictorRelaxation), fraction("predictor_relaxation"), R,
+         "share of the face system's residual the predictor takes (with predictor_face_residual = 1)",
+         "fvSolution: predictorRelaxation"},
         {"time.flux_memory", GC_FIELD(time.fluxMemory), {}, Kind::Switch,
          "share of the old face flux a step keeps: 0, 1 - |phi0 - S.u0|/|phi0| (v1912's); 1, 1 - |phi0 - "
          "S.u0| dt/(dx |S|), whose loss vanishes with the step",
