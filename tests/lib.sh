@@ -44,6 +44,14 @@ run_solver() {
     fi
 }
 
+# solve_case <spec> <case dir> [collapse generate options]: a fresh case,
+# meshed and run
+solve_case() {
+    generate_case "$@"
+    mesh_case "$2"
+    run_solver "$2"
+}
+
 # vector_component <field file> <cell index> <component 1-3>: one entry of a
 # written nonuniform vector internalField
 vector_component() {
@@ -189,5 +197,16 @@ check_rank_switch_resume() {
     for column in 'H(c=0.5)' 'L(c=0.5)'; do
         check "serial-parallel-serial $column [m]" "$(diagnostics_column "$dir" "$column")" \
             near "$(diagnostics_column "$whole" "$column"):0.01"
+    done
+}
+
+# check_same_columns <relative tolerance> <what> <case> <reference case> <column>...:
+# each collapseDiagnostics column at the case's last row near the reference's
+check_same_columns() {
+    local tolerance=$1 what=$2 run=$3 reference=$4 column
+    shift 4
+    for column in "$@"; do
+        check "$column $what [m]" "$(diagnostics_column "$run" "$column")" \
+            near "$(diagnostics_column "$reference" "$column"):$tolerance"
     done
 }

@@ -41,6 +41,17 @@ Iterations outerIterations(Foam::packingPimpleControl& pimple) {
 
 void advance(Foam::fvMesh& mesh) { ++const_cast<Foam::Time&>(mesh.time()); }
 
+// A PIMPLE dictionary the control refuses, naming the allowed range
+void expectRefused(const char* pimpleDict, const char* allowed) {
+    Foam::fvMesh& mesh = meshWithPimple(pimpleDict);
+    try {
+        Foam::packingPimpleControl pimple(mesh);
+        ADD_FAILURE() << "accepted: " << pimpleDict;
+    } catch (const Foam::error& e) {
+        EXPECT_NE(std::string(e.message()).find(allowed), std::string::npos) << e.message();
+    }
+}
+
 const char* const kQuiet = "nOuterCorrectors 3; nQuietOuterCorrectors 1; quietDeltaC 5e-5;";
 
 }  // namespace
@@ -83,15 +94,7 @@ TEST(PackingPimpleControl, BadQuietControlsAreRefusedWithTheAllowedRange) {
         {"nOuterCorrectors 3; nQuietOuterCorrectors 0; quietDeltaC 5e-5;", "allowed 1 or more"},
         {"nOuterCorrectors 3; nQuietOuterCorrectors 1; quietDeltaC 0;", "allowed 0 < quietDeltaC < 1"},
     };
-    for (const auto& [pimpleDict, allowed] : cases) {
-        Foam::fvMesh& mesh = meshWithPimple(pimpleDict);
-        try {
-            Foam::packingPimpleControl pimple(mesh);
-            ADD_FAILURE() << "accepted: " << pimpleDict;
-        } catch (const Foam::error& e) {
-            EXPECT_NE(std::string(e.message()).find(allowed), std::string::npos) << e.message();
-        }
-    }
+    for (const auto& [pimpleDict, allowed] : cases) expectRefused(pimpleDict, allowed);
     EXPECT_THROW(Foam::packingPimpleControl pimple(meshWithPimple("nOuterCorrectors 3; nQuietOuterCorrectors 1;")),
                  Foam::error)
         << "quietDeltaC is needed with nQuietOuterCorrectors";
@@ -113,13 +116,5 @@ TEST(PackingPimpleControl, BadPredictorControlsAreRefusedWithTheAllowedRange) {
         {"nOuterCorrectors 3; predictorResidual face; predictorRelaxation 1.2;",
          "allowed 0 < predictorRelaxation <= 1"},
     };
-    for (const auto& [pimpleDict, allowed] : cases) {
-        Foam::fvMesh& mesh = meshWithPimple(pimpleDict);
-        try {
-            Foam::packingPimpleControl pimple(mesh);
-            ADD_FAILURE() << "accepted: " << pimpleDict;
-        } catch (const Foam::error& e) {
-            EXPECT_NE(std::string(e.message()).find(allowed), std::string::npos) << e.message();
-        }
-    }
+    for (const auto& [pimpleDict, allowed] : cases) expectRefused(pimpleDict, allowed);
 }

@@ -11,14 +11,7 @@
 set -euo pipefail
 source "$(dirname "$0")/../lib.sh"
 for n in 3 9; do
-    generate_case "$1" "$2/outer$n" --set time.end=0.2 --set write_interval=0.2 \
-        --set time.outer_correctors=$n
-    mesh_case "$2/outer$n"
-    run_solver "$2/outer$n"
+    solve_case "$1" "$2/outer$n" --set time.end=0.2 --set write_interval=0.2 --set time.outer_correctors=$n
 done
-for column in 'H(c=0.5)' 'L(c=0.5)'; do
-    check "$column at 0.2 s, 9 against 3 outer correctors [m]" \
-        "$(diagnostics_column "$2/outer9" "$column")" \
-        near "$(diagnostics_column "$2/outer3" "$column"):0.005"
-done
+check_same_columns 0.005 "at 0.2 s, 9 against 3 outer correctors" "$2/outer9" "$2/outer3" 'H(c=0.5)' 'L(c=0.5)'
 check "largest Courant number, 3 correctors [-]" "$(max_courant "$2/outer3")" lt 0.102

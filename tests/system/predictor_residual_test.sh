@@ -9,13 +9,8 @@
 set -euo pipefail
 source "$(dirname "$0")/../lib.sh"
 for n in 1 3; do
-    generate_case "$1" "$2/faceResidual$n" --set time.end=0.2 --set write_interval=0.2 \
+    solve_case "$1" "$2/faceResidual$n" --set time.end=0.2 --set write_interval=0.2 \
         --set time.predictor_face_residual=1 --set time.pressure_correctors=$n
-    mesh_case "$2/faceResidual$n"
-    run_solver "$2/faceResidual$n"
 done
-for column in 'H(c=0.5)' 'L(c=0.5)'; do
-    check "$column at 0.2 s, 3 against 1 pressure corrector, face residual [m]" \
-        "$(diagnostics_column "$2/faceResidual3" "$column")" \
-        near "$(diagnostics_column "$2/faceResidual1" "$column"):0.005"
-done
+check_same_columns 0.005 "at 0.2 s, 3 against 1 pressure corrector, face residual" \
+    "$2/faceResidual3" "$2/faceResidual1" 'H(c=0.5)' 'L(c=0.5)'
