@@ -22,3 +22,22 @@ export WM_PROJECT_DIR="${WM_PROJECT_DIR:-/usr/share/openfoam}"
 
 # Build folder: $GC_BUILD_DIR, or build/ in the checkout given as $1.
 gc_build_dir() { echo "${GC_BUILD_DIR:-$1/build}"; }
+
+# gc_sets_layout [arguments]: whether the arguments, or those written in an
+# @FILE among them (one or more a line, # comment lines), choose how runs are
+# laid out on the machine (--ranks, --jobs or -j, --engine)
+gc_sets_layout() {
+    local arg line words
+    for arg in "$@"; do
+        if [[ $arg == @* && -f ${arg#@} ]]; then
+            while IFS= read -r line; do
+                [[ $line =~ ^[[:space:]]*# ]] && continue
+                read -ra words <<<"$line"
+                gc_sets_layout "${words[@]}" && return 0
+            done < "${arg#@}"
+            continue
+        fi
+        case $arg in --ranks* | --jobs* | -j* | --engine*) return 0 ;; esac
+    done
+    return 1
+}

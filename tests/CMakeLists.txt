@@ -30,6 +30,10 @@ gtest_discover_tests(tools_tests TEST_PREFIX "tools.")
 add_test(NAME tools.layering
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unit/tools/layering_test.sh ${PROJECT_SOURCE_DIR}/tools/src)
 
+# scripts/validate sees a layout given inside an @FILE.
+add_test(NAME scripts.setsLayout
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/unit/scripts/sets_layout_test.sh ${PROJECT_SOURCE_DIR}/scripts)
+
 # The command line: subcommands, their output and their errors.
 add_executable(cli_tests cli/CliTest.cpp)
 target_link_libraries(cli_tests PRIVATE gc_pipeline GTest::gtest_main gc_warnings)
