@@ -27,10 +27,11 @@
 //     the sum over both phases of R - c snGrad(p_d)|S_f| - A_f phi
 //     (faceMomentum.H), reconstructed. It vanishes where pEqn.H has
 //     converged, so the predictor speeds the face system's iteration up
-//     instead of competing with it. The cell operator on the left
-//     overshoots the face system's response: a whole residual (omega = 1,
-//     and 0.7) diverged in Case 2 on 2 mm, 0.5 converges it. Walls take
-//     the normal force: their fluxes are given.
+//     instead of competing with it. With the films' friction in the cell
+//     operator a whole residual (omega = 1, and 0.7) diverged in Case 2
+//     on 2 mm and 0.5 converges it; without the films omega = 1 runs. On
+//     1 mm it takes about 3 correctors. Walls take the normal force: their
+//     fluxes are given.
 {
     const volScalarField AfDiag("AfDiag", UfEqn.A());
     const volVectorField UsCurrent("UsCurrent", Us);
