@@ -194,10 +194,7 @@ check_rank_switch_resume() {
     sed -i 's/^endTime .*/endTime         0.6;/' "$dir/system/controlDict"
     collapse run "$dir" "$@" --ranks 2 > "$dir.ranks2.out" 2>&1 || { cat "$dir.ranks2.out"; return 1; }
     check "first time of the 2-rank resume [s]" "$(first_time)" gt 0.4
-    for column in 'H(c=0.5)' 'L(c=0.5)'; do
-        check "serial-parallel-serial $column [m]" "$(diagnostics_column "$dir" "$column")" \
-            near "$(diagnostics_column "$whole" "$column"):0.01"
-    done
+    check_same_columns 0.01 "serial-parallel-serial" "$dir" "$whole" 'H(c=0.5)' 'L(c=0.5)'
 }
 
 # check_same_columns <relative tolerance> <what> <case> <reference case> <column>...:

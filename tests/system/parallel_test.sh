@@ -30,7 +30,4 @@ mesh_case "$base.ranks2"
 
 mass=$(solid_mass_change "$base.ranks2")
 check "relative solid mass change on 2 ranks" "$mass" lt 1e-5
-for column in 'H(c=0.5)' 'L(c=0.5)' 'H(c=0.1)' 'L(c=0.1)'; do
-    serial=$(diagnostics_column "$base.serial" "$column")
-    check "$column on 2 ranks [m]" "$(diagnostics_column "$base.ranks2" "$column")" near "$serial:0.01"
-done
+check_same_columns 0.01 "on 2 ranks" "$base.ranks2" "$base.serial" 'H(c=0.5)' 'L(c=0.5)' 'H(c=0.1)' 'L(c=0.1)'

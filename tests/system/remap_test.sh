@@ -29,11 +29,7 @@ check "grains' volume mapped onto 4 mm [m2]" "$(grains "$base.4mm/0.05/c" 1.6e-5
 
 collapse run "$base.4mm" > "$base.4mm.log" 2>&1 || { cat "$base.4mm.log"; exit 1; }
 ls "$base.4mm/postProcessing/collapse" | grep -qx "0.05" || { echo "the mapped run did not start at 0.05 s"; exit 1; }
-for column in 'H(c=0.5)' 'L(c=0.5)'; do
-    coarse=$(diagnostics_column "$base.src" "$column")
-    check "$column at 0.1 s on 4 mm from the 5 mm state [m]" "$(diagnostics_column "$base.4mm" "$column")" \
-        near "$coarse:0.03"
-done
+check_same_columns 0.03 "at 0.1 s on 4 mm from the 5 mm state" "$base.4mm" "$base.src" 'H(c=0.5)' 'L(c=0.5)'
 
 status=0
 collapse remap "$base.src" --time 0.07 --out "$base.none" > "$base.none.log" 2>&1 || status=$?

@@ -64,10 +64,7 @@ grep -q "killed: resuming" "$work/resumed.out" || { cat "$work/resumed.out"; exi
 grep -q "killed: time $latest is incomplete (.*Us cut short); set aside as .*$latest.torn" "$work/resumed.out" \
     || { echo "the torn time $latest was not set aside:"; cat "$work/resumed.out"; exit 1; }
 [ -f "$work/killed/$latest.torn/Us" ] || { echo "the torn time was not kept"; exit 1; }
-for column in 'H(c=0.5)' 'L(c=0.5)'; do
-    check "resumed $column [m]" "$(diagnostics_column "$work/killed" "$column")" \
-        near "$(diagnostics_column "$work/whole" "$column"):0.001"
-done
+check_same_columns 0.001 "resumed" "$work/killed" "$work/whole" 'H(c=0.5)' 'L(c=0.5)'
 
 # 3. SIGINT
 generate_case "$1" "$work/interrupted" "${long[@]}"
@@ -90,10 +87,7 @@ collapse run "$work/ranks2" --ranks 2 > "$work/ranks2.out" 2>&1 || { tail -30 "$
 for t in 0.1 0.2; do
     [ -f "$work/ranks2/$t/c" ] || { echo "time $t not reconstructed:"; ls "$work/ranks2"; exit 1; }
 done
-for column in 'H(c=0.5)' 'L(c=0.5)'; do
-    check "2 ranks $column [m]" "$(diagnostics_column "$work/ranks2" "$column")" \
-        near "$(diagnostics_column "$work/a" "$column"):0.01"
-done
+check_same_columns 0.01 "on 2 ranks" "$work/ranks2" "$work/a" 'H(c=0.5)' 'L(c=0.5)'
 
 # Stopped on 2 ranks before its times were gathered, resumed serially, then
 # on 2 ranks again: each resumes from the latest time, wherever it lies
@@ -139,10 +133,7 @@ collapse run "$work/rankdies" --ranks 2 --retry-failed > "$work/rankdies.retry.o
 grep -q "^status=done" "$work/rankdies/run-state" || { cat "$work/rankdies/run-state"; exit 1; }
 first=$(awk '/Starting time loop/ { n++; next } n == 2 && /^Time = / { print $3; exit }' "$work/rankdies/log.solver")
 check "first time of the retry [s] (resumed, not restarted)" "$first" gt 0.1
-for column in 'H(c=0.5)' 'L(c=0.5)'; do
-    check "retried $column [m]" "$(diagnostics_column "$work/rankdies" "$column")" \
-        near "$(diagnostics_column "$work/whole" "$column"):0.01"
-done
+check_same_columns 0.01 "retried" "$work/rankdies" "$work/whole" 'H(c=0.5)' 'L(c=0.5)'
 
 # 5. two drivers started together on one case: one runs it, the other
 #    leaves it alone, names the holder and exits with status 75

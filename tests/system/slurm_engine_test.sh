@@ -79,10 +79,7 @@ grep -q "^Starting time loop" "$work/cancelled/log.solver"
 grep -q "^Time = 0.3" "$work/cancelled/log.solver"
 ls "$work/cancelled/postProcessing/collapse" | grep -qv '^0$' \
     || { echo "the retry did not resume from a written time"; ls "$work/cancelled/postProcessing/collapse"; exit 1; }
-for column in 'H(c=0.5)' 'L(c=0.5)'; do
-    check "retried $column [m]" "$(diagnostics_column "$work/cancelled" "$column")" \
-        near "$(diagnostics_column "$work/whole" "$column"):0.001"
-done
+check_same_columns 0.001 "retried" "$work/cancelled" "$work/whole" 'H(c=0.5)' 'L(c=0.5)'
 
 # 4. two MPI ranks through srun
 generate_case "$1" "$work/ranks2" "${short[@]}"
@@ -93,10 +90,7 @@ for t in 0.1 0.2; do
     [ -f "$work/ranks2/$t/c" ] || { echo "time $t not reconstructed:"; ls "$work/ranks2"; exit 1; }
 done
 grep -q "^nProcs : 2" "$work/ranks2/log.solver" || { echo "not run on 2 ranks"; exit 1; }
-for column in 'H(c=0.5)' 'L(c=0.5)'; do
-    check "2 ranks $column [m]" "$(diagnostics_column "$work/ranks2" "$column")" \
-        near "$(diagnostics_column "$work/a" "$column"):0.01"
-done
+check_same_columns 0.01 "on 2 ranks" "$work/ranks2" "$work/a" 'H(c=0.5)' 'L(c=0.5)'
 
 # 5. a 2-rank task stopped by scancel before its times were gathered
 #    resumes serially from its latest time, and on 2 ranks again after that
