@@ -5,7 +5,7 @@
 void Foam::packingPimpleControl::readQuietControls()
 {
     // After pimpleControl::read(): nCorrPIMPLE_ is the dictionary's count
-    const dictionary pimpleDict(dict());
+    const dictionary& pimpleDict = dict();
     if (!pimpleDict.found("nQuietOuterCorrectors"))
     {
         nQuietCorr_ = nCorrPIMPLE_;
@@ -31,7 +31,7 @@ void Foam::packingPimpleControl::readQuietControls()
 
 void Foam::packingPimpleControl::readPredictorControls()
 {
-    const dictionary pimpleDict(dict());
+    const dictionary& pimpleDict = dict();
     const word residual(pimpleDict.getOrDefault<word>("predictorResidual", "cell"));
     if (residual == "cell")
     {
