@@ -206,6 +206,17 @@ TEST(CaseWriter, PressureCorrectorsAreTheSolvesOfEachOuterIteration) {
     EXPECT_THROW(gc::readCaseSpec(kCases / "case2-loose.ini", {"pressure_correctors=0"}), gc::InputError);
 }
 
+TEST(CaseWriter, ThePressureToleranceOfTheSolves) {
+    const auto base = gc::caseFiles(gc::readCaseSpec(kCases / "case2-loose.ini", {}));
+    EXPECT_NE(base.at("system/fvSolution").find("p_rgh { solver GAMG; smoother GaussSeidel; tolerance 1e-08;"),
+              std::string::npos);
+    const auto tight = gc::caseFiles(gc::readCaseSpec(kCases / "case2-loose.ini", {"pressure_tolerance=1e-10"}));
+    EXPECT_NE(tight.at("system/fvSolution").find("tolerance 1e-10; relTol 0.01; }\n    p_rghFinal { $p_rgh; relTol 0; }"),
+              std::string::npos);
+    EXPECT_THROW(gc::readCaseSpec(kCases / "case2-loose.ini", {"pressure_tolerance=0"}), gc::InputError);
+    EXPECT_THROW(gc::readCaseSpec(kCases / "case2-loose.ini", {"pressure_tolerance=0.01"}), gc::InputError);
+}
+
 TEST(CaseWriter, ThePredictorsResidualAndItsRelaxation) {
     const auto cells = gc::caseFiles(gc::readCaseSpec(kCases / "case2-loose.ini", {}));
     EXPECT_NE(cells.at("system/fvSolution").find("predictorResidual   cell;"), std::string::npos);

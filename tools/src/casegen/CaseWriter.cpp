@@ -230,7 +230,7 @@ std::string fvSolution(const CaseSpec& s) {
     return foamHeader(s, "dictionary", "fvSolution") + fmt::format(
         "solvers\n{{\n"
         "    \"c(Final)?\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-12; relTol 0; }}\n"
-        "    p_rgh {{ solver GAMG; smoother GaussSeidel; tolerance 1e-8; relTol 0.01; }}\n"
+        "    p_rgh {{ solver GAMG; smoother GaussSeidel; tolerance {:.10g}; relTol 0.01; }}\n"
         "    p_rghFinal {{ $p_rgh; relTol 0; }}\n"
         "    \"(Us|Uf)\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-9; relTol 0.01; }}\n"
         "    \"(Us|Uf)Final\" {{ solver PBiCGStab; preconditioner DILU; tolerance 1e-9; relTol 0; }}\n"
@@ -240,7 +240,7 @@ std::string fvSolution(const CaseSpec& s) {
         "    predictorResidual   {};\n    predictorRelaxation {:.10g};\n"
         "    consistent          {};\n    fluxMemory          {};\n"
         "    p_rghRefPoint       {};\n    p_rghRefValue       0;\n}}\n",
-        s.time.outerCorrectors, quietOuterControls(s), s.time.pressureCorrectors, predictor,
+        s.time.pressureTolerance, s.time.outerCorrectors, quietOuterControls(s), s.time.pressureCorrectors, predictor,
         s.time.predictorFaceResidual == 1 ? "face" : "cell", s.time.predictorRelaxation, predictor,
         s.time.fluxMemory == 1 ? "courant" : "relative",
         pressureReferencePoint(s));

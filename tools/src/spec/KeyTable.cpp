@@ -162,6 +162,10 @@ const std::vector<NumericKey> kNumericKeys = {
          "PIMPLE outer iterations of a step", "fvSolution: nOuterCorrectors"},
         {"time.pressure_correctors", GC_FIELD(time.pressureCorrectors), {}, Kind::Count,
          "pore-pressure solves of each outer iteration", "fvSolution: nCorrectors"},
+        {"time.pressure_tolerance", GC_FIELD(time.pressureTolerance),
+         when([](const CaseSpec&, double v) { return v > 0 && v <= 1e-4; }, "0 < pressure_tolerance <= 1e-4"),
+         R, "absolute tolerance of the pore-pressure solves, on the normalised residual (tolerance of p_rgh)",
+         "fvSolution: p_rgh"},
         {"time.quiet_outer_correctors", GC_FIELD(time.quietOuterCorrectors), {}, Kind::CountOrOff,
          "outer iterations of a step after one in which the dense packing changed by less than quiet_delta_c; "
          "0: every step takes outer_correctors",
