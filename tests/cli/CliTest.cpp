@@ -152,6 +152,10 @@ TEST(Cli, TimestepCampaignRefusesBadStepsBeforeWritingAnything) {
                                 "0.001", "0.0005", "--time", "0"});
     EXPECT_EQ(time.code, kInvalid);
     EXPECT_NE(time.err.find("--time 0: must be > 0"), std::string::npos) << time.err;
+    const auto replicates = collapse({"campaign", "timestep", "--out", out, "--packing", "loose", "--steps",
+                                      "0.001", "0.0005", "0.00025", "--replicates", "-1"});
+    EXPECT_EQ(replicates.code, kInvalid);
+    EXPECT_NE(replicates.err.find("--replicates -1: must be 0 or more"), std::string::npos) << replicates.err;
     EXPECT_FALSE(std::filesystem::exists(out));
 }
 

@@ -21,6 +21,13 @@ std::vector<double> series(const std::vector<double>& h, double phi0, double c, 
 }
 }  // namespace
 
+TEST(GridConvergence, ReplicateSpreadLeavesUnfinishedRunsOut) {
+    const double nan = std::nan("");
+    EXPECT_NEAR(gc::replicateSpread({11.43, 11.49, nan, 11.39}), 0.10, 1e-12);
+    EXPECT_TRUE(std::isnan(gc::replicateSpread({11.43, nan})));
+    EXPECT_TRUE(std::isnan(gc::replicateSpread({})));
+}
+
 TEST(GridConvergence, SecondOrderOnHalvedGrids) {
     // phi = 10 + 3 h^2 on h = 1, 2, 4: 13, 22, 58
     const auto e = gc::gridEstimate({1, 2, 4}, {13, 22, 58});

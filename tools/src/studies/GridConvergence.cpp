@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <numeric>
 
@@ -75,6 +76,15 @@ std::string toString(Convergence c) {
         case Convergence::Unchanged: return "unchanged";
     }
     return "?";
+}
+
+double replicateSpread(const std::vector<double>& values) {
+    std::vector<double> finished;
+    std::copy_if(values.begin(), values.end(), std::back_inserter(finished),
+                 [](double v) { return !std::isnan(v); });
+    if (finished.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+    const auto [lo, hi] = std::minmax_element(finished.begin(), finished.end());
+    return *hi - *lo;
 }
 
 void requireWholeColumn(const CaseSpec& spec, const std::string& where) {

@@ -33,6 +33,12 @@ GridEstimate gridEstimate(const std::vector<double>& cellSizes, const std::vecto
 
 std::string toString(Convergence c);
 
+// The spread (largest minus smallest) of one level's replicates: runs that
+// differ only by a perturbation far below the discretisation's, so that
+// it measures how much the flow amplifies round-off. NaN values (runs not
+// finished) are left out; NaN with fewer than two values.
+double replicateSpread(const std::vector<double>& values);
+
 // A grid study compares the same initial column on every grid: throws
 // InputError naming mesh.cell_size, the spec and the column's size when the
 // cells do not tile the column exactly (its cell-centred fill would then

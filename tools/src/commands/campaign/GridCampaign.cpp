@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 int gridCampaign(const Args& args, Context& ctx) {
     const std::string usage =
         "collapse campaign grid --out DIR --packing loose|dense --cell-sizes M M M... "
-        "[--set key=value]... [--jobs N]";
+        "[--set key=value]... [--replicates N] [--jobs N]";
     std::string out, packing;
     std::vector<double> cellSizes;
     std::vector<std::string> overrides;
@@ -32,6 +32,8 @@ int gridCampaign(const Args& args, Context& ctx) {
          "grids [m], three or more for an estimate; each must divide the tank and the column")
         ("set", po::value(&overrides)->composing(),
          "override a spec value on every grid, e.g. geometry.tank_height=0.102 (repeatable)");
+    int replicates = 0;
+    addReplicatesOption(desc, replicates);
     addCampaignOptions(desc, common);
     const auto vm = parseOptions(desc, args, usage, ctx);
     if (!vm) return 0;
@@ -53,7 +55,7 @@ int gridCampaign(const Args& args, Context& ctx) {
     }
     const RefinementAxis axis{"grid-" + packing, "cell size", "mm", 1000,
                               RefinementAxis::Count::Cells};
-    return runRefinementStudy(axis, levels, packed.time, out, runOptions,
+    return runRefinementStudy(axis, levels, replicates, packed.time, out, runOptions,
                               fmt::format("# Grid convergence, {} packing ({}), t = {:g} s", packing,
                                           packed.spec, packed.time),
                               paperLine(common.referenceData, packing, packed.time), ctx);

@@ -131,6 +131,69 @@ void refinementFigure(const RefinementAxis& axis, const std::vector<LevelResult>
                                   name));
 }
 
+// The finest level again, its pore-pressure solves 10^k times tighter.
+std::vector<RefinementLevel> replicateLevels(const RefinementLevel& finest, int replicates) {
+    std::vector<RefinementLevel> out;
+    for (int k = 1; k <= replicates; ++k) {
+        RefinementLevel r = finest;
+        r.spec.time.pressureTolerance = finest.spec.time.pressureTolerance / std::pow(10.0, k);
+        r.slug = fmt::format("{}-replicate-{}", finest.slug, k);
+        out.push_back(std::move(r));
+    }
+    return out;
+}
+
+// The finest level and its replicates side by side, then, per quantity,
+// whether the change between the two finest levels stands out of their
+// spread: a change within it is not a measured refinement effect.
+std::string scatterSection(const RefinementAxis& axis, const std::vector<Quantity>& quantities,
+                           const std::vector<LevelResult>& runs, const RefinementLevel& finest,
+                           const std::vector<RefinementLevel>& replicas,
+                           const std::vector<std::vector<double>>& replicaValues) {
+    if (replicas.empty()) {
+        return "\nNo replicates (`--replicates N`): the run-to-run scatter of the finest level is not "
+               "measured.\n";
+    }
+    std::string md = fmt::format("\n## Run-to-run scatter at the finest {}\n\n"
+                                 "The finest level again with its pore-pressure solves 10, 100, ... times "
+                                 "tighter: a perturbation far below the {}'s own error, so that what moves is "
+                                 "round-off the flow amplifies.\n\n| run | pressure tolerance |",
+                                 axis.symbol, axis.symbol);
+    std::string rule = "|---|---|";
+    for (const auto& q : quantities) {
+        md += fmt::format(" {} |", q.label);
+        rule += "---|";
+    }
+    md += "\n" + rule + "\n";
+    std::vector<std::vector<double>> byQuantity(quantities.size(), std::vector<double>{});
+    auto row = [&](const std::string& name, double tolerance, const std::vector<double>& values) {
+        md += fmt::format("| {} | {:g} |", name, tolerance);
+        for (std::size_t k = 0; k < quantities.size(); ++k) {
+            md += " " + shown(quantities[k], values[k]) + " |";
+            byQuantity[k].push_back(values[k]);
+        }
+        md += "\n";
+    };
+    row(finest.slug, finest.spec.time.pressureTolerance, runs.front().values);
+    for (std::size_t i = 0; i < replicas.size(); ++i) {
+        row(replicas[i].slug, replicas[i].spec.time.pressureTolerance, replicaValues[i]);
+    }
+    md += "\n| quantity | change between the two finest levels | scatter of the finest | the change against the scatter |\n"
+          "|---|---|---|---|\n";
+    for (std::size_t k = 0; k < quantities.size(); ++k) {
+        const double spread = replicateSpread(byQuantity[k]);
+        const double change = runs.size() > 1 ? std::abs(runs[0].values[k] - runs[1].values[k]) : kNaN;
+        const std::string verdict = std::isnan(spread) || std::isnan(change) ? "-"
+                                    : spread == 0 ? "no scatter: the replicates agree"
+                                    : change > spread
+                                        ? fmt::format("{:.2g} times the scatter", change / spread)
+                                        : fmt::format("within the scatter ({:.2g} of it)", change / spread);
+        md += fmt::format("| {} | {} | {} | {} |\n", quantities[k].label, shown(quantities[k], change),
+                          shown(quantities[k], spread), verdict);
+    }
+    return md;
+}
+
 // Time steps a run has taken, over all its attempts (the log is appended to).
 long stepsTaken(const fs::path& run) {
     std::ifstream is(run / kSolverLog);
@@ -149,6 +212,12 @@ std::string paperLine(const fs::path& referenceData, const std::string& packing,
 }
 
 
+void addReplicatesOption(po::options_description& desc, int& replicates) {
+    desc.add_options()("replicates", po::value(&replicates)->default_value(0),
+                       "run the finest level N more times, its pressure solves 10^k times tighter, to "
+                       "measure the run-to-run scatter");
+}
+
 std::vector<double> sortedDistinct(std::vector<double> levels, const std::string& option,
                                    const std::string& level) {
     std::sort(levels.begin(), levels.end());
@@ -159,14 +228,18 @@ std::vector<double> sortedDistinct(std::vector<double> levels, const std::string
 }
 
 int runRefinementStudy(const RefinementAxis& axis, const std::vector<RefinementLevel>& levels,
-                       double reportTime, const fs::path& out, const RunOptions& runOptions,
+                       int replicates, double reportTime, const fs::path& out, const RunOptions& runOptions,
                        const std::string& heading, const std::string& notes, Context& ctx) {
+    if (replicates < 0) throw InputError(fmt::format("--replicates {}: must be 0 or more", replicates));
     const CaseLock folder = lockCampaignFolder(out);
+    const std::vector<RefinementLevel> replicas = replicateLevels(levels.front(), replicates);
     std::vector<fs::path> dirs;
-    for (const auto& level : levels) {
-        dirs.push_back(out / "runs" / level.slug);
-        fs::create_directories(dirs.back().parent_path());
-        writeCase(level.spec, dirs.back());
+    for (const auto* group : {&levels, &replicas}) {
+        for (const auto& level : *group) {
+            dirs.push_back(out / "runs" / level.slug);
+            fs::create_directories(dirs.back().parent_path());
+            writeCase(level.spec, dirs.back());
+        }
     }
     InterruptGuard guard;
     const RunSummary summary = runCases(dirs, runOptions, ctx.out, InterruptGuard::requested());
@@ -175,21 +248,28 @@ int runRefinementStudy(const RefinementAxis& axis, const std::vector<RefinementL
     const std::vector<Quantity> quantities = studyQuantities(levels.front().spec);
     std::vector<std::string> columns;
     for (const auto& q : quantities) columns.push_back(q.column);
+    auto valuesOf = [&](const fs::path& dir) {
+        auto values = finishedRunValues(dir, columns, reportTime);
+        for (std::size_t k = 0; k < values.size(); ++k) values[k] *= quantities[k].scale;
+        return values;
+    };
     std::vector<LevelResult> runs;
     for (std::size_t i = 0; i < levels.size(); ++i) {
-        auto values = finishedRunValues(dirs[i], columns, reportTime);
-        for (std::size_t k = 0; k < values.size(); ++k) values[k] *= quantities[k].scale;
+        auto values = valuesOf(dirs[i]);
         const long count = axis.count == RefinementAxis::Count::Cells
                                ? long(levels[i].spec.cellsX()) * levels[i].spec.cellsY()
                                : (std::isnan(values.front()) ? -1 : stepsTaken(dirs[i]));
         runs.push_back({levels[i].h, count, std::move(values)});
     }
+    std::vector<std::vector<double>> replicaValues;
+    for (std::size_t i = levels.size(); i < dirs.size(); ++i) replicaValues.push_back(valuesOf(dirs[i]));
     std::vector<double> extrapolated;
     std::string md = heading + "\n\n" + runsTable(axis, quantities, runs) + "\n" +
                      estimatesTable(axis, quantities, runs, extrapolated) + "\n" + notes +
                      "\nThe estimate uses the three finest finished levels (Celik et al. 2008, J. Fluids "
                      "Eng. 130, 078001); GCI is 1.25 times the relative change to the finest level over "
                      "(r^p - 1).\n" +
+                     scatterSection(axis, quantities, runs, levels.front(), replicas, replicaValues) +
                      fmt::format("\n![H and L against the {}]({}.png)\n", axis.symbol, axis.name);
     refinementFigure(axis, runs, extrapolated, out);
     publishCampaignPage(out, axis.name, md, summary, dirs, ctx);

@@ -31,12 +31,19 @@ struct RefinementLevel {
     std::string slug;
 };
 
-// Generates and runs every level, then writes <out>/<axis.name>.md, .html,
-// .csv and .png. `notes` closes the page (what the study varied, the
-// paper's value). Returns the exit code.
+// --replicates N: the finest level run N more times, each with its
+// pore-pressure solves ten times tighter than the one before, so that the
+// page can say whether the change between the two finest levels stands out
+// of the run-to-run scatter.
+void addReplicatesOption(po::options_description& desc, int& replicates);
+
+// Generates and runs every level and the finest level's `replicates`, then
+// writes <out>/<axis.name>.md, .html, .csv and .png. `notes` closes the
+// page (what the study varied, the paper's value). Returns the exit code.
 int runRefinementStudy(const RefinementAxis& axis, const std::vector<RefinementLevel>& levels,
-                       double reportTime, const std::filesystem::path& out, const RunOptions& runOptions,
-                       const std::string& heading, const std::string& notes, Context& ctx);
+                       int replicates, double reportTime, const std::filesystem::path& out,
+                       const RunOptions& runOptions, const std::string& heading, const std::string& notes,
+                       Context& ctx);
 
 // The levels of a study, smallest first; an InputError naming `option`
 // when two are the same ("--steps: every step must be different").

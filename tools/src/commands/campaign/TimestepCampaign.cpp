@@ -43,7 +43,7 @@ CaseSpec withStep(const fs::path& specFile, const std::vector<std::string>& over
 int timestepCampaign(const Args& args, Context& ctx) {
     const std::string usage =
         "collapse campaign timestep --out DIR --packing loose|dense --steps S S S... "
-        "[--time T] [--set key=value]... [--jobs N]";
+        "[--time T] [--set key=value]... [--replicates N] [--jobs N]";
     std::string out, packing;
     std::vector<double> steps;
     std::vector<std::string> overrides;
@@ -59,6 +59,8 @@ int timestepCampaign(const Args& args, Context& ctx) {
         ("time", po::value(&reportTime), "report time [s] (default: the packing's, Table 3 or 4)")
         ("set", po::value(&overrides)->composing(),
          "override a spec value at every step, e.g. mesh.cell_size=0.001 (repeatable)");
+    int replicates = 0;
+    addReplicatesOption(desc, replicates);
     addCampaignOptions(desc, common);
     const auto vm = parseOptions(desc, args, usage, ctx);
     if (!vm) return 0;
@@ -77,7 +79,7 @@ int timestepCampaign(const Args& args, Context& ctx) {
     const RefinementAxis axis{"timestep-" + packing, "time step", "ms", 1000, RefinementAxis::Count::Steps};
     const CaseSpec& spec = levels.front().spec;
     return runRefinementStudy(
-        axis, levels, reportTime, out, runOptions,
+        axis, levels, replicates, reportTime, out, runOptions,
         fmt::format("# Time-step convergence, {} packing ({}), {:g} mm cells, t = {:g} s", packing,
                     packed.spec, 1000 * spec.cellSize, reportTime),
         fmt::format("Each level's largest step is the time step above; its Courant limits and its "
