@@ -21,6 +21,16 @@ std::vector<double> series(const std::vector<double>& h, double phi0, double c, 
 }
 }  // namespace
 
+TEST(GridConvergence, ASlowSeriesIsNotInItsAsymptoticRange) {
+    const std::vector<double> h{1, 2, 4};
+    const auto slow = gc::gridEstimate(h, series(h, 10, 3, 0.3));
+    EXPECT_EQ(slow.convergence, gc::Convergence::Monotone);
+    EXPECT_NEAR(slow.order, 0.3, 1e-6);
+    EXPECT_FALSE(gc::inAsymptoticRange(slow));
+    EXPECT_TRUE(gc::inAsymptoticRange(gc::gridEstimate(h, series(h, 10, 3, 1))));
+    EXPECT_FALSE(gc::inAsymptoticRange(gc::gridEstimate(h, {13, 11, 14})));  // oscillatory
+}
+
 TEST(GridConvergence, ReplicateSpreadLeavesUnfinishedRunsOut) {
     const double nan = std::nan("");
     EXPECT_NEAR(gc::replicateSpread({11.43, 11.49, nan, 11.39}), 0.10, 1e-12);

@@ -78,6 +78,10 @@ std::string toString(Convergence c) {
     return "?";
 }
 
+bool inAsymptoticRange(const GridEstimate& e) {
+    return e.convergence == Convergence::Monotone && e.order >= kLeastAsymptoticOrder;
+}
+
 double replicateSpread(const std::vector<double>& values) {
     std::vector<double> finished;
     std::copy_if(values.begin(), values.end(), std::back_inserter(finished),

@@ -33,6 +33,16 @@ GridEstimate gridEstimate(const std::vector<double>& cellSizes, const std::vecto
 
 std::string toString(Convergence c);
 
+// Below this observed order a monotone series is not extrapolated: on
+// halved levels it would put the limit more than 2.4 times the last change
+// beyond the finest value (at order 0, anywhere), where first- and
+// second-order schemes in their asymptotic range show an order near 1 or 2.
+inline constexpr double kLeastAsymptoticOrder = 0.5;
+
+// Monotone with an order of at least kLeastAsymptoticOrder: the
+// extrapolation and the GCI mean something.
+bool inAsymptoticRange(const GridEstimate& e);
+
 // The spread (largest minus smallest) of one level's replicates: runs that
 // differ only by a perturbation far below the discretisation's, so that
 // it measures how much the flow amplifies round-off. NaN values (runs not

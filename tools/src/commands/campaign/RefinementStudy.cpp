@@ -103,6 +103,11 @@ std::string estimatesTable(const RefinementAxis& axis, const std::vector<Quantit
             md += fmt::format("| {} | {} | - | - | - |\n", quantities[k].label, toString(e.convergence));
             continue;
         }
+        if (!inAsymptoticRange(e)) {
+            md += fmt::format("| {} | monotone | {:.2f} | - (order below {:g}: not asymptotic) | - |\n",
+                              quantities[k].label, e.order, kLeastAsymptoticOrder);
+            continue;
+        }
         extrapolated.back() = e.extrapolated;
         md += fmt::format("| {} | monotone | {:.2f} | {} | {:.1f} % |\n", quantities[k].label, e.order,
                           shown(quantities[k], e.extrapolated), 100 * e.gciFine);
