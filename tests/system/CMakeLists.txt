@@ -20,6 +20,7 @@ add_solver_spec_test(parallelMatchesSerial parallel_test.sh case2-loose.ini PROC
 add_solver_spec_test(remapOntoAnotherGrid remap_test.sh case2-loose.ini)
 add_solver_spec_test(outerLoopConverges outer_loop_test.sh case2-loose.ini)
 add_solver_spec_test(faceResidualConvergesTheStep predictor_residual_test.sh case2-loose.ini)
+add_solver_spec_test(defaultIterationDampsRoundOff perturbation_test.sh case2-loose.ini)
 add_solver_spec_test(denseDilatancySmoke dense_smoke_test.sh case3-dense.ini)
 add_solver_spec_test(stiffOnsetKeepsTheColumn stiff_onset_test.sh case3-dense.ini)
 add_solver_spec_test(preparedColumnHoldsItsFace prepared_column_test.sh case3-dense.ini)
