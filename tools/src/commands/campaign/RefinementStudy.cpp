@@ -63,19 +63,31 @@ std::string shown(const Quantity& q, double v) {
     return std::isnan(v) ? "-" : fmt::format(fmt::runtime(q.format), v);
 }
 
-std::string runsTable(const RefinementAxis& axis, const std::vector<Quantity>& quantities,
-                      const std::vector<LevelResult>& runs) {
-    std::string md = fmt::format("| {} [{}] | {} |", axis.symbol, axis.unit, countLabel(axis));
+// The head of a table of two leading columns and one per quantity.
+std::string quantitiesHead(const std::string& first, const std::string& second,
+                           const std::vector<Quantity>& quantities) {
+    std::string md = fmt::format("| {} | {} |", first, second);
     std::string rule = "|---|---|";
     for (const auto& q : quantities) {
         md += fmt::format(" {} |", q.label);
         rule += "---|";
     }
-    md += "\n" + rule + "\n";
+    return md + "\n" + rule + "\n";
+}
+
+// The rest of a row: each quantity's value as shown.
+std::string quantitiesCells(const std::vector<Quantity>& quantities, const std::vector<double>& values) {
+    std::string md;
+    for (std::size_t k = 0; k < quantities.size(); ++k) md += " " + shown(quantities[k], values[k]) + " |";
+    return md + "\n";
+}
+
+std::string runsTable(const RefinementAxis& axis, const std::vector<Quantity>& quantities,
+                      const std::vector<LevelResult>& runs) {
+    std::string md = quantitiesHead(fmt::format("{} [{}]", axis.symbol, axis.unit), countLabel(axis), quantities);
     for (const auto& r : runs) {
         md += fmt::format("| {:g} | {} |", axis.scale * r.h, r.count < 0 ? std::string("-") : std::to_string(r.count));
-        for (std::size_t k = 0; k < quantities.size(); ++k) md += " " + shown(quantities[k], r.values[k]) + " |";
-        md += "\n";
+        md += quantitiesCells(quantities, r.values);
     }
     return md;
 }
@@ -148,9 +160,18 @@ std::vector<RefinementLevel> replicateLevels(const RefinementLevel& finest, int 
     return out;
 }
 
+// How the change between the two finest levels compares with the spread
+// of the finest level's replicates: a change within it is not a measured
+// refinement effect.
+std::string againstScatter(double change, double spread) {
+    if (std::isnan(spread) || std::isnan(change)) return "-";
+    if (spread == 0) return "no scatter: the replicates agree";
+    return change > spread ? fmt::format("{:.2g} times the scatter", change / spread)
+                           : fmt::format("within the scatter ({:.2g} of it)", change / spread);
+}
+
 // The finest level and its replicates side by side, then, per quantity,
-// whether the change between the two finest levels stands out of their
-// spread: a change within it is not a measured refinement effect.
+// the change between the two finest levels against their spread.
 std::string scatterSection(const RefinementAxis& axis, const std::vector<Quantity>& quantities,
                            const std::vector<LevelResult>& runs, const RefinementLevel& finest,
                            const std::vector<RefinementLevel>& replicas,
@@ -162,39 +183,24 @@ std::string scatterSection(const RefinementAxis& axis, const std::vector<Quantit
     std::string md = fmt::format("\n## Run-to-run scatter at the finest {}\n\n"
                                  "The finest level again with its pore-pressure solves 10, 100, ... times "
                                  "tighter: a perturbation far below the {}'s own error, so that what moves is "
-                                 "round-off the flow amplifies.\n\n| run | pressure tolerance |",
-                                 axis.symbol, axis.symbol);
-    std::string rule = "|---|---|";
-    for (const auto& q : quantities) {
-        md += fmt::format(" {} |", q.label);
-        rule += "---|";
-    }
-    md += "\n" + rule + "\n";
-    std::vector<std::vector<double>> byQuantity(quantities.size(), std::vector<double>{});
-    auto row = [&](const std::string& name, double tolerance, const std::vector<double>& values) {
-        md += fmt::format("| {} | {:g} |", name, tolerance);
-        for (std::size_t k = 0; k < quantities.size(); ++k) {
-            md += " " + shown(quantities[k], values[k]) + " |";
-            byQuantity[k].push_back(values[k]);
-        }
-        md += "\n";
+                                 "round-off the flow amplifies.\n\n",
+                                 axis.symbol, axis.symbol) +
+                     quantitiesHead("run", "pressure tolerance", quantities);
+    std::vector<std::vector<double>> byQuantity(quantities.size());
+    auto row = [&](const RefinementLevel& level, const std::vector<double>& values) {
+        md += fmt::format("| {} | {:g} |", level.slug, level.spec.time.pressureTolerance) +
+              quantitiesCells(quantities, values);
+        for (std::size_t k = 0; k < quantities.size(); ++k) byQuantity[k].push_back(values[k]);
     };
-    row(finest.slug, finest.spec.time.pressureTolerance, runs.front().values);
-    for (std::size_t i = 0; i < replicas.size(); ++i) {
-        row(replicas[i].slug, replicas[i].spec.time.pressureTolerance, replicaValues[i]);
-    }
-    md += "\n| quantity | change between the two finest levels | scatter of the finest | the change against the scatter |\n"
-          "|---|---|---|---|\n";
+    row(finest, runs.front().values);
+    for (std::size_t i = 0; i < replicas.size(); ++i) row(replicas[i], replicaValues[i]);
+    md += "\n| quantity | change between the two finest levels | scatter of the finest | the change against "
+          "the scatter |\n|---|---|---|---|\n";
     for (std::size_t k = 0; k < quantities.size(); ++k) {
         const double spread = replicateSpread(byQuantity[k]);
         const double change = runs.size() > 1 ? std::abs(runs[0].values[k] - runs[1].values[k]) : kNaN;
-        const std::string verdict = std::isnan(spread) || std::isnan(change) ? "-"
-                                    : spread == 0 ? "no scatter: the replicates agree"
-                                    : change > spread
-                                        ? fmt::format("{:.2g} times the scatter", change / spread)
-                                        : fmt::format("within the scatter ({:.2g} of it)", change / spread);
         md += fmt::format("| {} | {} | {} | {} |\n", quantities[k].label, shown(quantities[k], change),
-                          shown(quantities[k], spread), verdict);
+                          shown(quantities[k], spread), againstScatter(change, spread));
     }
     return md;
 }
