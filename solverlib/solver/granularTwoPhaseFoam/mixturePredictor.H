@@ -33,7 +33,6 @@
 //     1 mm it takes about 3 correctors. Walls take the normal force: their
 //     fluxes are given.
 {
-    const volScalarField AfDiag("AfDiag", UfEqn.A());
     const volVectorField UsCurrent("UsCurrent", Us);
     const scalar omega = pimple.faceResidualShare();
 
@@ -63,7 +62,7 @@
         "mixtureSource",
         omega > 0
       ? faceResidual()
-      : reconstruct(solidForces + fluidForces) + AfDiag*UsCurrent - (UfEqn & Uf)
+      : reconstruct(solidForces + fluidForces) + Af*UsCurrent - (UfEqn & Uf)
     );
     auto predictor = [&](const tmp<fvVectorMatrix>& M)
     {
@@ -73,14 +72,14 @@
         );
     };
 
-    fvVectorMatrix predictorBare(predictor(UsEqnBare + fvm::Sp(AfDiag, Us)));
+    fvVectorMatrix predictorBare(predictor(UsEqnBare + fvm::Sp(Af, Us)));
     if (max(muFilm).value() == 0)
     {
         predictorBare.solve();
     }
     else
     {
-        fvVectorMatrix predictorFilms(predictor(UsEqn + fvm::Sp(AfDiag, Us)));
+        fvVectorMatrix predictorFilms(predictor(UsEqn + fvm::Sp(Af, Us)));
         if (gAxis >= 0)
         {
             solveComponents(predictorBare, labelList({gAxis}));
