@@ -57,9 +57,10 @@ struct CaseSpec {
         // Pore-pressure solves of each outer iteration (pEqn.H); the answer
         // depends on them (docs/numerics.md, "Pressure correctors")
         int pressureCorrectors = 1;
-        // Absolute tolerance of the last pore-pressure solve of a step
-        // (normalised residual); the replicates of a refinement study
-        // tighten it to measure the run-to-run scatter
+        // Absolute tolerance of the pore-pressure solves (normalised
+        // residual; those before a step's last stop earlier at 1 % of their
+        // initial residual); the replicates of a refinement study tighten
+        // it to measure the run-to-run scatter
         double pressureTolerance = 1e-8;
         // Outer iterations of a step after one in which the dense packing
         // changed by less than quietDeltaC (packingPimpleControl.H); 0: off,
